@@ -1,0 +1,30 @@
+# Every dependency comes from a Debian 12 package; tools/setup installs them.
+find_package(Threads REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(FlatBuffers CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+
+# Debian's OpenImageIO target names /usr/include/opencv4, which exists only when OpenCV is
+# installed; CMake refuses to generate with a missing include directory, so drop it.
+foreach(target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${target})
+    foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+      get_target_property(dirs ${target} ${prop})
+      if(dirs)
+        set(kept "")
+        foreach(dir IN LISTS dirs)
+          if(EXISTS "${dir}" OR dir MATCHES "^\\$<")
+            list(APPEND kept "${dir}")
+          endif()
+        endforeach()
+        set_target_properties(${target} PROPERTIES ${prop} "${kept}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+if(RS_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()

@@ -1,0 +1,4 @@
+add_library(rs_compiler STATIC
+  compiler.cpp
+)
+target_link_libraries(rs_compiler PUBLIC rs_scene rs_sceneio rs_script rs_base)

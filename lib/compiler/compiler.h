@@ -1,0 +1,43 @@
+// compiler: the whole of rsc as a library: script text → front end (REXX or plain commands)
+// → command stream → scene builder → scene model → scene file bytes.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "base/diagnostics.h"
+#include "base/source.h"
+#include "scene/model.h"
+#include "script/command.h"
+
+namespace rs {
+
+enum class Dialect { Auto, Rexx, Plain };
+
+struct CompileOptions {
+    Dialect dialect = Dialect::Auto;
+};
+
+// Which front end reads `text`: REXX when its first non-blank characters are "/*" (the
+// REXX rule), plain commands otherwise, unless the options say.
+Dialect chooseDialect(std::string_view text, Dialect requested);
+
+// Runs the script's front end, sending each command to `host`. False on any error.
+bool runScript(const SourceFile& file, CommandHost& host, DiagnosticEngine& diags,
+               const CompileOptions& options);
+
+// Compiles a script file into the scene model; nothing on error (diagnostics say why).
+std::optional<scene::Program> compileFile(SourceManager& sources, const std::string& path,
+                                          DiagnosticEngine& diags, const CompileOptions& options);
+
+// Compiles script text held in memory (tests).
+std::optional<scene::Program> compileText(SourceManager& sources, const std::string& name,
+                                          std::string text, DiagnosticEngine& diags,
+                                          const CompileOptions& options = {});
+
+// The scene file bytes for a compiled program.
+std::vector<uint8_t> serialize(const scene::Program& program);
+
+} // namespace rs

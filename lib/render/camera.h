@@ -1,0 +1,33 @@
+// render: RayStorm's pinhole camera (spec 5.1). Left-handed: with the eye at (0,0,-10) looking
+// at the origin and up +y, world +x is on the right of the picture and +y at the top. A pixel
+// is sampled at its integer coordinate, so the optical axis passes through pixel
+// (xres/2, yres/2) counted from the bottom-left.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "render/geometry.h"
+
+namespace rs::render {
+
+class Camera {
+  public:
+    Camera(const glm::dvec3& eye, const glm::dvec3& lookpoint, const glm::dvec3& up, double fovX,
+           double fovY, uint32_t width, uint32_t height);
+
+    // The ray through camera coordinate (x, y): x to the right, y upwards from the bottom row.
+    Ray ray(double x, double y) const;
+    // The same for output pixel (column, row), row 0 at the top.
+    Ray pixelRay(uint32_t column, uint32_t row) const {
+        return ray(column, static_cast<double>(height_) - 1.0 - row);
+    }
+
+  private:
+    glm::dvec3 eye_;
+    glm::dvec3 corner_, stepX_, stepY_;
+    uint32_t height_;
+};
+
+} // namespace rs::render

@@ -1,0 +1,107 @@
+// render: the mapped scene as the kernel sees it. Geometry arrays and octrees are read in
+// place from the scene file; surfaces and lights are unpacked once per render (a few dozen
+// bytes each). Intersection of rays with planes, spheres and triangles, and the octree walk.
+#pragma once
+
+#include <cfloat>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "schema/scene_generated.h"
+
+namespace rs::render {
+
+struct Ray {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, 1.0f}; // unit length
+};
+
+enum class PrimitiveKind : uint8_t { None, Plane, Sphere, Triangle };
+
+// Names one primitive of a scene.
+struct PrimitiveId {
+    PrimitiveKind kind = PrimitiveKind::None;
+    uint32_t group = 0;
+    uint32_t index = 0;
+    bool operator==(const PrimitiveId&) const = default;
+};
+
+struct Hit {
+    float t = 0.0f;
+    PrimitiveId primitive;
+    float b1 = 0.0f, b2 = 0.0f; // barycentric weights of v1 and v2 for triangles
+};
+
+// The hit point and what shading needs of the primitive there.
+struct SurfacePoint {
+    glm::vec3 position{0.0f};
+    glm::vec3 geometricNormal{0.0f}; // unit, as the primitive defines it (not yet facing the ray)
+    glm::vec3 shadingNormal{0.0f};   // unit; Phong-interpolated for smooth triangles
+    uint32_t surface = 0;
+};
+
+// Rounding in a hit point is a few units in the last place of the largest magnitudes that went
+// into it: the ray origin, the distance travelled and the point itself. A secondary ray starts
+// this far off the surface, on the side it leaves towards, so it cannot hit the surface it
+// left; the distance follows the scene's own scale instead of being one fixed epsilon.
+inline float offsetDistance(const glm::vec3& origin, float t, const glm::vec3& point) {
+    auto maxAbs = [](const glm::vec3& v) {
+        float a = v.x < 0 ? -v.x : v.x, b = v.y < 0 ? -v.y : v.y, c = v.z < 0 ? -v.z : v.z;
+        return a > b ? (a > c ? a : c) : (b > c ? b : c);
+    };
+    float m = maxAbs(origin);
+    float p = maxAbs(point);
+    if (t > m) m = t;
+    if (p > m) m = p;
+    return m * (64.0f * FLT_EPSILON) + FLT_MIN;
+}
+
+struct GroupView {
+    std::span<const fb::Sphere> spheres;
+    std::span<const fb::Vec3> vertices;
+    std::span<const fb::Vec3> normals;
+    std::span<const fb::Triangle> triangles;
+    bool octreeBuilt = false;
+    glm::vec3 boundsLo{0.0f}, boundsHi{0.0f};
+    std::span<const fb::OctreeNode> nodes;
+    std::span<const uint32_t> refs;
+};
+
+// Counts of intersection work, per thread.
+struct TraceCounters {
+    uint64_t nodeVisits = 0;
+    uint64_t primitiveTests = 0;
+};
+
+struct RayConstants;
+
+class SceneGeometry {
+  public:
+    explicit SceneGeometry(const fb::Scene& scene);
+
+    // The nearest hit with tMin < t < tMax, skipping `exclude`.
+    bool intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
+                   TraceCounters& counters) const;
+    SurfacePoint surfacePoint(const Ray& ray, const Hit& hit) const;
+
+  private:
+    bool intersectGroup(uint32_t g, const Ray& ray, const RayConstants& w, float tMin, float& tMax,
+                        PrimitiveId exclude, Hit& hit, TraceCounters& counters) const;
+    bool intersectPrimitive(uint32_t g, uint32_t ref, const Ray& ray, const RayConstants& w,
+                            float tMin, float& tMax, PrimitiveId exclude, Hit& hit) const;
+
+    std::span<const fb::Plane> planes_;
+    std::vector<GroupView> groups_;
+};
+
+template <class T> std::span<const T> spanOf(const flatbuffers::Vector<const T*>* v) {
+    if (!v || v->size() == 0) return {};
+    return {reinterpret_cast<const T*>(v->Data()), v->size()};
+}
+
+inline glm::vec3 toGlm(const fb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+} // namespace rs::render

@@ -1,0 +1,98 @@
+#include "render/jobs.h"
+
+#include <cstdio>
+#include <ostream>
+
+#include "base/progress.h"
+
+namespace rs::render {
+
+ImageFormat toImageFormat(fb::PictureFormat format) {
+    switch (format) {
+    case fb::PictureFormat::Ilbm: return ImageFormat::Ilbm;
+    case fb::PictureFormat::Png: return ImageFormat::Png;
+    case fb::PictureFormat::Tga: return ImageFormat::Tga;
+    case fb::PictureFormat::Jpeg: return ImageFormat::Jpeg;
+    }
+    return ImageFormat::Ilbm;
+}
+
+namespace {
+
+std::string joinPath(const std::string& dir, const std::string& name) {
+    if (dir.empty() || dir == "." || (!name.empty() && name.front() == '/')) return name;
+    return dir.back() == '/' ? dir + name : dir + "/" + name;
+}
+
+std::string number(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+} // namespace
+
+void listJobs(const fb::SceneFile& file, std::ostream& out) {
+    if (!file.jobs() || file.jobs()->size() == 0) {
+        out << "no jobs (the script has no STARTRENDER)\n";
+        return;
+    }
+    for (uint32_t i = 0; i < file.jobs()->size(); ++i) {
+        const fb::Job& j = *file.jobs()->Get(i);
+        out << "job " << i << ": " << j.width() << "x" << j.height();
+        if (j.box_left() != 0 || j.box_top() != 0 || j.box_right() + 1 != j.width() ||
+            j.box_bottom() + 1 != j.height())
+            out << " box " << j.box_left() << "," << j.box_top() << "-" << j.box_right() << ","
+                << j.box_bottom();
+        out << " time " << number(j.time_from()) << ":" << number(j.time_to());
+        if (j.quick()) out << " quick";
+        out << " scene " << j.scene();
+        if (!j.outputs() || j.outputs()->size() == 0) {
+            out << " (no SAVEPIC)";
+        } else {
+            for (const fb::Output* o : *j.outputs())
+                out << " -> " << o->name()->str() << " (" << formatName(toImageFormat(o->format())) << ")";
+        }
+        out << "\n";
+    }
+}
+
+Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job, const std::string& directory,
+                               const RenderOptions& options, RenderStats* stats) {
+    const fb::Job& j = *file.jobs()->Get(job);
+    Image image = renderJob(file, job, options, stats);
+    if (!j.outputs()) return {};
+    for (const fb::Output* o : *j.outputs()) {
+        auto written = writeImage(joinPath(directory, o->name()->str()), image, toImageFormat(o->format()));
+        if (!written) return written;
+    }
+    return {};
+}
+
+Expected<void> renderToFile(const fb::SceneFile& file, uint32_t job, const std::string& path,
+                            const RenderOptions& options, RenderStats* stats) {
+    auto format = formatFromExtension(path);
+    if (!format)
+        return makeError("cannot tell the picture format of '" + path +
+                         "' from its extension (use .png, .tga, .iff or .jpg)");
+    Image image = renderJob(file, job, options, stats);
+    return writeImage(path, image, *format);
+}
+
+void printStats(const RenderStats& s, std::ostream& out) {
+    const RayCounts& r = s.rays;
+    uint64_t total = r.primary + r.shadow + r.reflected + r.refracted;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "pixels %llu, rays %llu (primary %llu, shadow %llu, reflected %llu, refracted "
+                  "%llu)\ntime %s, %.3g rays/s, %.1f node visits and %.1f primitive tests per ray\n",
+                  (unsigned long long)s.pixels, (unsigned long long)total,
+                  (unsigned long long)r.primary, (unsigned long long)r.shadow,
+                  (unsigned long long)r.reflected, (unsigned long long)r.refracted,
+                  formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,
+                  total ? double(r.trace.nodeVisits) / total : 0.0,
+                  total ? double(r.trace.primitiveTests) / total : 0.0);
+    out << buf;
+}
+
+} // namespace rs::render

@@ -1,0 +1,262 @@
+#include "render/shading.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+
+namespace rs::render {
+
+namespace {
+
+constexpr float kEpsilon = 1e-6f;           // RayStorm's engine-wide epsilon
+constexpr int kMaxDepth = 6;                // no secondary rays from a hit at this depth
+constexpr float kContributionCutoff = 0.002f; // rays that add less than this are not traced
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+bool anyAbove(const Color& c, float limit) { return c.r > limit || c.g > limit || c.b > limit; }
+
+Surface unpack(const fb::Surface& s) {
+    return Surface{toGlm(*s.ambient()), toGlm(*s.diffuse()), toGlm(*s.specular()),
+                   toGlm(*s.difftrans()), toGlm(*s.spectrans()), toGlm(*s.reflect()),
+                   toGlm(*s.transpar()), s.refexp(), s.transexp(), s.transluc(), s.refrindex(),
+                   s.foglen(), s.bright()};
+}
+
+Light unpack(const fb::Light& l) {
+    Light out{};
+    out.kind = l.kind();
+    out.position = toGlm(*l.position());
+    out.color = toGlm(*l.color());
+    out.shadow = l.shadow();
+    out.falloff = l.falloff();
+    glm::vec3 axis = toGlm(*l.lookpoint()) - out.position;
+    float len = glm::length(axis);
+    out.spotAxis = len > 0.0f ? axis / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    out.cosAngle = l.cos_angle();
+    out.falloffRadius = l.falloff_radius();
+    out.direction = toGlm(*l.direction());
+    return out;
+}
+
+// The length of the part of a ray segment [0, length) that lies in the fog half-space
+// y < height.
+float lengthInFog(const Ray& ray, float length, float height) {
+    float sy = ray.origin.y, dy = ray.direction.y;
+    if (dy == 0.0f) return sy < height ? length : 0.0f;
+    float cross = (height - sy) / dy; // where the ray meets the fog's top
+    if (dy < 0.0f) {
+        float enter = cross > 0.0f ? cross : 0.0f;
+        return length > enter ? length - enter : 0.0f;
+    }
+    if (cross <= 0.0f) return 0.0f;
+    return length < cross ? length : cross;
+}
+
+} // namespace
+
+RayCounts& RayCounts::operator+=(const RayCounts& o) {
+    primary += o.primary, shadow += o.shadow, reflected += o.reflected, refracted += o.refracted;
+    trace.nodeVisits += o.trace.nodeVisits;
+    trace.primitiveTests += o.trace.primitiveTests;
+    return *this;
+}
+
+Shader::Shader(const fb::Scene& scene, const fb::Job& job) : geometry_(scene), quick_(job.quick()) {
+    if (scene.surfaces())
+        for (const fb::Surface* s : *scene.surfaces()) surfaces_.push_back(unpack(*s));
+    if (scene.lights())
+        for (auto it = scene.lights()->rbegin(); it != scene.lights()->rend(); ++it)
+            lights_.push_back(unpack(**it));
+    const fb::World& w = *job.world();
+    world_ = World{toGlm(*w.background()), toGlm(*w.ambient()), w.fog_length(), w.fog_height(),
+                   toGlm(*w.fog_color())};
+}
+
+Color Shader::primary(const Ray& ray, RayCounts& counts) const {
+    ++counts.primary;
+    return trace(ray, 1, Color(1.0f), false, PrimitiveId{}, RayKind::Primary, counts, nullptr);
+}
+
+Color Shader::background(const Ray&) const { return world_.background; }
+
+Color Shader::fogHit(const Ray& ray, float distance, const Color& c) const {
+    if (!(world_.fogLength > kEpsilon)) return c;
+    float inFog = lengthInFog(ray, distance, world_.fogHeight);
+    if (!(inFog > kEpsilon)) return c;
+    float exponent = std::log(0.5f) * inFog / world_.fogLength;
+    float f = exponent < -10.0f ? 0.0f : std::exp(exponent);
+    return f * c + (1.0f - f) * world_.fogColor;
+}
+
+Color Shader::fogMiss(const Ray& ray, const Color& c) const { return fogHit(ray, kInfinity, c); }
+
+Color Shader::trace(const Ray& ray, int depth, const Color& contribution, bool inside,
+                    PrimitiveId exclude, RayKind kind, RayCounts& counts, float* distance) const {
+    Hit hit;
+    if (!geometry_.intersect(ray, 0.0f, kInfinity, exclude, hit, counts.trace)) {
+        if (distance) *distance = kInfinity;
+        (void)kind; // backdrop and reflection map will tell the kinds apart
+        return fogMiss(ray, background(ray));
+    }
+    if (distance) *distance = hit.t;
+    return fogHit(ray, hit.t, shade(ray, hit, depth, contribution, inside, counts));
+}
+
+Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
+                          PrimitiveId exclude, Color light, RayCounts& counts) const {
+    Ray ray{from, toLight};
+    float tMin = 0.0f;
+    // Each transparent surface on the way filters the light (a transparent sphere filters
+    // it twice, once per crossing); the first opaque one blocks it.
+    while (true) {
+        ++counts.shadow;
+        Hit hit;
+        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace)) return light;
+        SurfacePoint sp = geometry_.surfacePoint(ray, hit);
+        const Color& filter = surfaces_[sp.surface].transpar;
+        if (!anyAbove(filter, kEpsilon)) return Color(0.0f);
+        light *= filter;
+        if (!anyAbove(light, kEpsilon)) return Color(0.0f);
+        tMin = hit.t + offsetDistance(ray.origin, hit.t, sp.position);
+    }
+}
+
+Color Shader::shade(const Ray& ray, const Hit& hit, int depth, const Color& contribution,
+                    bool inside, RayCounts& counts) const {
+    SurfacePoint sp = geometry_.surfacePoint(ray, hit);
+    const Surface s = surfaces_[sp.surface];
+    const glm::vec3 d = ray.direction;
+    const glm::vec3 h = sp.position;
+    // Surfaces are two-sided: both normals face the incoming ray.
+    glm::vec3 g = sp.geometricNormal, n = sp.shadingNormal;
+    if (glm::dot(d, g) > 0.0f) g = -g;
+    if (glm::dot(d, n) > 0.0f) n = -n;
+
+    Color c = s.ambient * world_.ambient;
+    float k = -glm::dot(d, n);
+    glm::vec3 r = d + 2.0f * k * n;
+    // A Phong normal can mirror the ray below the geometric surface; lift it just above.
+    float rg = glm::dot(r, g);
+    if (rg < kEpsilon) {
+        k += (kEpsilon - rg) / (2.0f * std::max(glm::dot(n, g), kEpsilon));
+        r = glm::normalize(d + 2.0f * k * n);
+    }
+    const float offset = offsetDistance(ray.origin, hit.t, h);
+
+    for (const Light& light : lights_) {
+        glm::vec3 fromLight = h - light.position;
+        float dist = glm::length(fromLight);
+        if (!(dist > 0.0f)) continue;
+        glm::vec3 t = fromLight / dist;
+        glm::vec3 ld = light.kind == fb::LightKind::Directional ? light.direction : t;
+        Color lc = light.color;
+        if (light.kind == fb::LightKind::Spot) {
+            float cosine = glm::dot(t, light.spotAxis);
+            if (cosine < light.cosAngle) continue;
+            if (light.falloffRadius < 1.0f) {
+                if (light.cosAngle >= 1.0f) continue;
+                // 0 on the axis, 1 at the cone's edge, in cosine space as the original.
+                float edge = (1.0f - cosine) / (1.0f - light.cosAngle);
+                if (edge > light.falloffRadius) {
+                    float sm = (edge - 1.0f) / (light.falloffRadius - 1.0f);
+                    lc *= sm * sm * (3.0f - 2.0f * sm);
+                }
+            }
+        } else if (light.kind == fb::LightKind::Directional) {
+            if (glm::dot(t, light.direction) <= 0.0f) continue;
+        }
+        if (light.falloff > kEpsilon) {
+            float f = 1.0f - dist / light.falloff;
+            if (f <= 0.0f) continue;
+            lc *= f;
+        }
+        if (light.shadow && !quick_ && !s.bright) {
+            glm::vec3 toLight = -t;
+            glm::vec3 side = glm::dot(toLight, g) >= 0.0f ? g : -g;
+            lc = transmitted(h + offset * side, toLight, dist, hit.primitive, lc, counts);
+        }
+        if (!anyAbove(lc, kEpsilon)) continue;
+
+        float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
+        if (cosine > 0.0f) {
+            c += cosine * lc * s.diffuse;
+            if (s.refexp > kEpsilon) {
+                float sc = -glm::dot(r, ld);
+                if (sc > kEpsilon) c += std::pow(sc, s.refexp) * lc * s.specular;
+            }
+        } else if (s.transluc > kEpsilon) {
+            // Light from behind shows through. The original multiplied the whole colour
+            // gathered so far by TRANSLUC; we scale this light's share (docs/compatibility.md).
+            Color through = -cosine * lc * s.difftrans;
+            if (s.transexp > kEpsilon) {
+                float sc = glm::dot(r, ld);
+                if (sc > kEpsilon) through += std::pow(sc, s.transexp) * lc * s.spectrans;
+            }
+            c += s.transluc * through;
+        }
+    }
+
+    if (quick_) {
+        if (anyAbove(s.reflect, kEpsilon)) c += s.reflect * fogMiss(Ray{h, r}, background(Ray{h, r}));
+        return c;
+    }
+    if (depth >= kMaxDepth) return c;
+
+    if (anyAbove(s.transpar, kEpsilon)) {
+        Color next = s.transpar * contribution;
+        if (anyAbove(next, kContributionCutoff)) {
+            // Whether the ray is inside follows the path (it flips at every refraction), so
+            // an open slab of two planes refracts in and out like a closed solid.
+            float eta = inside ? s.refrindex : 1.0f / s.refrindex;
+            float c2 = 1.0f - eta * eta * (1.0f - k * k);
+            // Total internal reflection: the original adds nothing from this branch.
+            if (c2 >= 0.0f) {
+                glm::vec3 dir = glm::normalize(eta * d + (eta * k - std::sqrt(c2)) * n);
+                glm::vec3 side = glm::dot(dir, g) >= 0.0f ? g : -g;
+                Ray refracted{h + offset * side, dir};
+                ++counts.refracted;
+                float lambda;
+                Color ct = trace(refracted, depth + 1, next, !inside, PrimitiveId{},
+                                 RayKind::Refracted, counts, &lambda);
+                if (lambda < kInfinity && s.foglen > kEpsilon) {
+                    float f = std::pow(0.5f, lambda / s.foglen);
+                    ct = f * ct + (1.0f - f) * s.transpar;
+                } else {
+                    ct *= s.transpar;
+                }
+                c = c * (Color(1.0f) - s.transpar) + ct;
+            }
+        }
+    }
+
+    if (anyAbove(s.reflect, kEpsilon)) {
+        Color next = s.reflect * contribution;
+        if (anyAbove(next, kContributionCutoff)) {
+            ++counts.reflected;
+            Ray reflected{h + offset * g, r};
+            c += s.reflect * trace(reflected, depth + 1, next, inside, hit.primitive,
+                                   RayKind::Reflected, counts, nullptr);
+        }
+    }
+    return c;
+}
+
+void toBytes(const Color& color, uint8_t out[3]) {
+    float v[3] = {color.r * 255.0f, color.g * 255.0f, color.b * 255.0f};
+    for (int i = 0; i < 3; ++i) {
+        if (v[i] > 255.0f) {
+            float f = 255.0f / v[i];
+            for (float& x : v) x *= f;
+            v[i] = 255.0f;
+        }
+    }
+    for (int i = 0; i < 3; ++i) {
+        float x = v[i];
+        out[i] = x <= 0.0f || !(x == x) ? 0 : x >= 255.0f ? 255 : static_cast<uint8_t>(x);
+    }
+}
+
+} // namespace rs::render

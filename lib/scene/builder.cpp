@@ -1,0 +1,642 @@
+#include "scene/builder.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <variant>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "base/error_codes.h"
+#include "script/readargs.h"
+
+namespace rs::scene {
+
+namespace {
+
+// Thrown by a handler, caught in SceneBuilder::send: a command failed with this error.
+struct CommandFailure {
+    ArgError error;
+};
+
+[[noreturn]] void fail(std::string message, int code = 0, const ArgItem* at = nullptr) {
+    ArgError e{std::move(message), code, 0, 0};
+    if (at) e.offset = at->offset, e.length = at->length;
+    throw CommandFailure{std::move(e)};
+}
+
+void check(const Arguments::Result& r) {
+    if (r) throw CommandFailure{*r};
+}
+
+std::string upper(std::string_view s) {
+    std::string u(s);
+    for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return u;
+}
+
+std::vector<std::string> splitPathList(const std::string& list) {
+    std::vector<std::string> dirs;
+    size_t start = 0;
+    while (start <= list.size()) {
+        size_t semi = list.find(';', start);
+        if (semi == std::string::npos) semi = list.size();
+        if (semi > start) dirs.push_back(list.substr(start, semi - start));
+        start = semi + 1;
+    }
+    return dirs;
+}
+
+std::optional<PictureFormat> pictureFormatFromName(std::string_view name) {
+    std::string u = upper(name);
+    if (u == "ILBM" || u == "IFF") return PictureFormat::Ilbm;
+    if (u == "PNG") return PictureFormat::Png;
+    if (u == "TGA" || u == "TARGA") return PictureFormat::Tga;
+    if (u == "JPEG" || u == "JPG") return PictureFormat::Jpeg;
+    return std::nullopt;
+}
+
+std::optional<PictureFormat> pictureFormatFromExtension(std::string_view path) {
+    size_t slash = path.find_last_of('/');
+    size_t dot = path.find_last_of('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
+        return std::nullopt;
+    std::string ext = upper(path.substr(dot + 1));
+    if (ext == "LBM" || ext == "ILBM") return PictureFormat::Ilbm;
+    return pictureFormatFromName(ext);
+}
+
+} // namespace
+
+// The arguments of the command being executed, with typed accessors that fail the command on
+// a bad value.
+class SceneBuilder::Context {
+  public:
+    Context(const Arguments& args, const SourceLocation& where) : args_(args), where_(where) {}
+
+    // Where the command came from.
+    const SourceLocation& where() const { return where_; }
+
+    bool has(std::string_view name) const { return args_.has(name); }
+    bool flag(std::string_view name) const { return args_.flag(name); }
+    const ArgItem* item(std::string_view name) const { return args_.item(name); }
+
+    std::string text(std::string_view name) const {
+        std::string s;
+        check(args_.text(name, s));
+        return s;
+    }
+    int64_t integer(std::string_view name, int64_t fallback) const {
+        check(args_.integer(name, fallback));
+        return fallback;
+    }
+    float real(std::string_view name, float fallback) const {
+        check(args_.real(name, fallback));
+        return fallback;
+    }
+    glm::vec3 vector(std::string_view name, glm::vec3 fallback) const {
+        check(args_.vector(name, fallback));
+        return fallback;
+    }
+    Color color(std::string_view name, Color fallback) const {
+        check(args_.color(name, fallback));
+        return fallback;
+    }
+    // A warning about the command, reported once it has run.
+    void warn(std::string message, int code) const {
+        warnings_.push_back(ArgError{std::move(message), code, 0, 0});
+    }
+    const std::vector<ArgError>& warnings() const { return warnings_; }
+
+    // A feature of RayStorm's language that this toolchain does not do yet.
+    void unsupportedIfGiven(std::string_view name, std::string_view what) const {
+        if (has(name)) {
+            fail(std::string(name) + " (" + std::string(what) + ") is not supported yet", 0,
+                 item(name));
+        }
+    }
+
+  private:
+    const Arguments& args_;
+    SourceLocation where_;
+    mutable std::vector<ArgError> warnings_;
+};
+
+struct SceneBuilder::Handler {
+    const char* name;
+    const char* templ;
+    std::function<Reply(SceneBuilder&, const Context&)> run;
+    Template parsed;
+};
+
+struct CommandTable {
+    using B = SceneBuilder;
+    using C = B::Context;
+
+    static Surface& currentSurface(B& b) {
+        if (!b.currentSurface_)
+            fail("no surface defined: give NEWSURFACE before surface attributes",
+                 err::kSurfaceUndefined);
+        b.sceneChanged_ = true;
+        return b.scene_.surfaces[*b.currentSurface_];
+    }
+
+    static uint32_t surfaceIndex(B& b, const C& c, std::string_view arg) {
+        std::string name = c.text(arg);
+        auto it = b.surfaceNames_.find(name);
+        if (it == b.surfaceNames_.end())
+            fail("surface " + quote(name) + " is not defined", err::kSurfaceUndefined,
+                 c.item(arg));
+        return it->second;
+    }
+
+    static void notAnActorYet(const C& c) { c.unsupportedIfGiven("ACTOR", "actors"); }
+
+    static Reply colorAttribute(B& b, const C& c, Color Surface::*field) {
+        Surface& s = currentSurface(b);
+        s.*field = c.color("COLOR", s.*field);
+        return {};
+    }
+
+    static Reply valueAttribute(B& b, const C& c, float Surface::*field, bool positive) {
+        Surface& s = currentSurface(b);
+        float v = c.real("VALUE", s.*field);
+        if (v < 0 || (positive && v <= 0)) {
+            fail(std::string("VALUE must be ") + (positive ? "positive" : "zero or positive") +
+                     ", not " + quote(c.item("VALUE")->text),
+                 0, c.item("VALUE"));
+        }
+        s.*field = v;
+        return {};
+    }
+
+    static void validateCamera(const Camera& cam, const ArgItem* at) {
+        glm::dvec3 dir = glm::dvec3(cam.viewpoint) - glm::dvec3(cam.position);
+        double len = glm::length(dir);
+        glm::dvec3 up(cam.viewup);
+        if (len <= 0 || glm::length(up) <= 0 ||
+            glm::length(glm::cross(dir / len, glm::normalize(up))) < 1e-6) {
+            fail("view direction and up vector are parallel (or one is zero)", err::kViewUp, at);
+        }
+    }
+
+    static void commonLight(B& b, const C& c, Light& l) {
+        (void)b;
+        l.position = c.vector("POS", l.position);
+        l.color = c.color("COLOR", l.color);
+        l.size = c.real("SIZE", l.size);
+        if (l.size < 0) fail("SIZE must not be negative", 0, c.item("SIZE"));
+        l.shadow = c.flag("SHADOW");
+        l.falloff = c.real("FALLOFF", l.falloff);
+        if (l.falloff < 0) fail("FALLOFF must not be negative", 0, c.item("FALLOFF"));
+        notAnActorYet(c);
+        c.unsupportedIfGiven("SHADOWMAP", "shadow maps");
+        c.unsupportedIfGiven("SHADOWMAPSIZE", "shadow maps");
+        // NOSTAR and NOFLARES are accepted: they only matter for STAR and FLARE, which are
+        // rejected themselves.
+    }
+
+    static Reply unsupported(const std::string& what) { fail(what + " are not supported yet"); }
+
+    static std::vector<B::Handler> make() {
+        std::vector<B::Handler> t;
+        auto add = [&](const char* name, const char* templ, auto fn) {
+            t.push_back({name, templ, fn, parseTemplate(templ)});
+        };
+        auto notYet = [&](const char* name, const char* templ, const char* what) {
+            add(name, templ, [w = std::string(what)](B&, const C&) -> Reply { return unsupported(w); });
+        };
+
+        add("SETSCREEN", "RESX/N/A,RESY/N/A,COLORS/N", [](B& b, const C& c) -> Reply {
+            int64_t x = c.integer("RESX", 0), y = c.integer("RESY", 0);
+            constexpr int64_t kMax = 32768;
+            if (x < 1 || x > kMax)
+                fail("RESX must be 1.." + std::to_string(kMax), err::kScreenResolution, c.item("RESX"));
+            if (y < 1 || y > kMax)
+                fail("RESY must be 1.." + std::to_string(kMax), err::kScreenResolution, c.item("RESY"));
+            c.integer("COLORS", 0); // accepted and ignored, as in the original
+            b.settings_.width = static_cast<uint32_t>(x);
+            b.settings_.height = static_cast<uint32_t>(y);
+            return {};
+        });
+        add("SETCAMERA",
+            "POS/A,VIEWPOINT,VIEWUP,FX,FY,FOCALDIST,APERTURE,POSACTOR,VIEWACTOR,FASTDOF/S",
+            [](B& b, const C& c) -> Reply {
+                Camera cam = b.settings_.camera;
+                cam.position = c.vector("POS", cam.position);
+                cam.viewpoint = c.vector("VIEWPOINT", cam.viewpoint);
+                cam.viewup = c.vector("VIEWUP", cam.viewup);
+                cam.fovX = c.real("FX", cam.fovX);
+                cam.fovY = c.real("FY", cam.fovY);
+                cam.focalDistance = c.real("FOCALDIST", cam.focalDistance);
+                cam.aperture = c.real("APERTURE", cam.aperture);
+                for (const char* fov : {"FX", "FY"}) {
+                    float v = fov[1] == 'X' ? cam.fovX : cam.fovY;
+                    if (!(v > 0 && v < 180))
+                        fail(std::string(fov) + " must be between 0 and 180 degrees", 0, c.item(fov));
+                }
+                if (cam.focalDistance <= 0)
+                    fail("FOCALDIST must be positive", 0, c.item("FOCALDIST"));
+                if (cam.aperture < 0) fail("APERTURE must not be negative", 0, c.item("APERTURE"));
+                c.unsupportedIfGiven("POSACTOR", "actors");
+                c.unsupportedIfGiven("VIEWACTOR", "actors");
+                c.unsupportedIfGiven("FASTDOF", "post-process depth of field");
+                validateCamera(cam, c.item("POS"));
+                b.settings_.camera = cam;
+                return {};
+            });
+        add("SETWORLD", "BACK/A,AMBIENT,RANDJIT/S,BACKDROP,FOGLEN,FOGHEIGHT,FOGCOLOR,REFLMAP",
+            [](B& b, const C& c) -> Reply {
+                World& w = b.settings_.world;
+                World n = w;
+                n.background = c.color("BACK", n.background);
+                n.ambient = c.color("AMBIENT", n.ambient);
+                // RANDJIT can only be switched on; CLEANUP clears it (spec 1.3).
+                if (c.flag("RANDJIT")) n.randomJitter = true;
+                n.fogLength = c.real("FOGLEN", n.fogLength);
+                if (n.fogLength < 0) fail("FOGLEN must not be negative", 0, c.item("FOGLEN"));
+                n.fogHeight = c.real("FOGHEIGHT", n.fogHeight);
+                n.fogColor = c.color("FOGCOLOR", n.fogColor);
+                c.unsupportedIfGiven("BACKDROP", "backdrop pictures");
+                c.unsupportedIfGiven("REFLMAP", "reflection maps");
+                w = n;
+                return {};
+            });
+        add("ANTIALIAS", "SAMPLES/N/A,WIDTH,CONTRAST", [](B& b, const C& c) -> Reply {
+            int64_t n = c.integer("SAMPLES", 1);
+            if (n < 1 || n > 8) fail("SAMPLES must be 1..8", err::kAntialias, c.item("SAMPLES"));
+            if (n > 1) fail("ANTIALIAS above 1 (adaptive supersampling) is not supported yet", 0, c.item("SAMPLES"));
+            Antialias a = b.settings_.antialias;
+            a.samples = static_cast<uint32_t>(n);
+            a.filterWidth = c.real("WIDTH", a.filterWidth);
+            if (a.filterWidth <= 0) fail("WIDTH must be positive", 0, c.item("WIDTH"));
+            a.contrast = c.color("CONTRAST", a.contrast);
+            b.settings_.antialias = a;
+            return {};
+        });
+        add("DISTRIB", "SAMPLES/N,SOFTSHADOW/N", [](B& b, const C& c) -> Reply {
+            int64_t s = c.integer("SAMPLES", 1), ss = c.integer("SOFTSHADOW", 1);
+            if (s < 1 || s > 8) fail("SAMPLES must be 1..8", err::kDistrib, c.item("SAMPLES"));
+            if (ss < 1 || ss > 8) fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
+            if (s > 1) fail("DISTRIB SAMPLES above 1 (motion blur) is not supported yet", 0, c.item("SAMPLES"));
+            if (ss > 1) fail("DISTRIB SOFTSHADOW above 1 (soft shadows) is not supported yet", 0, c.item("SOFTSHADOW"));
+            b.settings_.distribSamples = static_cast<uint32_t>(s);
+            b.settings_.distribSoftShadow = static_cast<uint32_t>(ss);
+            return {};
+        });
+        add("STARTRENDER",
+            "QUICK/S,DEPTH/N,FROM,TO,LEFT/N,TOP/N,RIGHT/N,BOTTOM/N,MINOBJECTS/N,HYPERSTEP",
+            [](B& b, const C& c) -> Reply {
+                int64_t depth = c.integer("DEPTH", b.octreeDepth_);
+                if (depth < 0 || depth > 10)
+                    fail("DEPTH must be 0..10", err::kOctreeDepth, c.item("DEPTH"));
+                int64_t minObjects = c.integer("MINOBJECTS", b.minObjects_);
+                if (minObjects < 0) fail("MINOBJECTS must not be negative", 0, c.item("MINOBJECTS"));
+                float hyperstep = c.real("HYPERSTEP", b.hyperstep_);
+                if (hyperstep <= 0) fail("HYPERSTEP must be positive", 0, c.item("HYPERSTEP"));
+                Job job = b.settings_;
+                job.timeFrom = c.real("FROM", 0.0f);
+                job.timeTo = c.real("TO", 0.0f);
+                if (job.timeFrom > job.timeTo)
+                    fail("FROM is later than TO", err::kTimeInterval, c.item("FROM"));
+                if (job.timeFrom < 0) fail("FROM must not be negative", err::kTimeInterval, c.item("FROM"));
+                int64_t w = job.width, h = job.height;
+                int64_t left = std::clamp<int64_t>(c.integer("LEFT", 0), 0, w - 1);
+                int64_t top = std::clamp<int64_t>(c.integer("TOP", 0), 0, h - 1);
+                int64_t right = std::clamp<int64_t>(c.integer("RIGHT", w - 1), 0, w - 1);
+                int64_t bottom = std::clamp<int64_t>(c.integer("BOTTOM", h - 1), 0, h - 1);
+                if (left > right) fail("LEFT is right of RIGHT", err::kRegion, c.item("LEFT"));
+                if (top > bottom) fail("TOP is below BOTTOM", err::kRegion, c.item("TOP"));
+                job.left = static_cast<uint32_t>(left), job.top = static_cast<uint32_t>(top);
+                job.right = static_cast<uint32_t>(right), job.bottom = static_cast<uint32_t>(bottom);
+                job.quick = c.flag("QUICK");
+                // DEPTH, MINOBJECTS and HYPERSTEP persist to later renders (spec 1.3).
+                b.octreeDepth_ = static_cast<uint32_t>(depth);
+                b.minObjects_ = static_cast<uint32_t>(minObjects);
+                b.hyperstep_ = hyperstep;
+                job.hyperstep = hyperstep;
+                job.sourceLine = c.where().line;
+                job.scene = b.snapshot();
+                b.program_.jobs.push_back(std::move(job));
+                b.lastJob_ = b.program_.jobs.size() - 1;
+                return {};
+            });
+        add("SAVEPIC", "NAME/A,FORMAT", [](B& b, const C& c) -> Reply {
+            if (!b.lastJob_) fail("no picture rendered: SAVEPIC needs a STARTRENDER first", err::kNoPicture);
+            Output out;
+            out.name = c.text("NAME");
+            if (out.name.empty()) fail("NAME must not be empty", 0, c.item("NAME"));
+            if (c.has("FORMAT")) {
+                auto f = pictureFormatFromName(c.text("FORMAT"));
+                if (!f)
+                    fail("unknown picture format " + quote(c.text("FORMAT")) +
+                             " (known: ILBM, PNG, TGA, JPEG)",
+                         err::kPictureFormat, c.item("FORMAT"));
+                out.format = *f;
+            } else {
+                // The original always wrote its default (ILBM); we take the format a name's
+                // extension asks for and fall back to ILBM (docs/compatibility.md).
+                out.format = pictureFormatFromExtension(out.name).value_or(PictureFormat::Ilbm);
+            }
+            b.program_.jobs[*b.lastJob_].outputs.push_back(std::move(out));
+            return {};
+        });
+        add("CLEANUP", "", [](B& b, const C&) -> Reply {
+            b.resetAll();
+            return {};
+        });
+        add("BRUSHPATH", "NAME/A", [](B& b, const C& c) -> Reply {
+            b.brushPath_ = splitPathList(c.text("NAME"));
+            return {};
+        });
+        add("TEXTUREPATH", "NAME/A", [](B& b, const C& c) -> Reply {
+            b.texturePath_ = splitPathList(c.text("NAME"));
+            return {};
+        });
+        add("OBJECTPATH", "NAME/A", [](B& b, const C& c) -> Reply {
+            b.objectPath_ = splitPathList(c.text("NAME"));
+            return {};
+        });
+        add("GETERRORSTR", "ERRNUM/N/A", [](B&, const C& c) -> Reply {
+            int64_t n = c.integer("ERRNUM", 0);
+            auto text = errorText(static_cast<int>(n));
+            if (!text || n < 0 || n > 1000)
+                fail("there is no RayStorm error " + std::to_string(n), err::kErrorNumber, c.item("ERRNUM"));
+            return Reply{0, std::string(*text), false};
+        });
+        add("QUIT", "", [](B& b, const C&) -> Reply {
+            b.quit_ = true;
+            return Reply{0, "", true};
+        });
+        add("WINTOFRONT", "", [](B&, const C&) -> Reply { return {}; });
+
+        add("POINTLIGHT",
+            "POS/A,COLOR,SIZE,SHADOW/S,ACTOR,FALLOFF,NOSTAR/S,NOFLARES/S,SHADOWMAP/S,SHADOWMAPSIZE/N",
+            [](B& b, const C& c) -> Reply {
+                Light l;
+                commonLight(b, c, l);
+                b.scene_.lights.push_back(l);
+                b.sceneChanged_ = true;
+                return {};
+            });
+        add("SPOTLIGHT",
+            "POS/A,COLOR,LOOKPOINT,ANGLE,SIZE,SHADOW/S,ACTOR,LOOKP_ACTOR,FALLOFF,NOSTAR/S,"
+            "NOFLARES/S,SHADOWMAP/S,SHADOWMAPSIZE/N,FALLOFFRADIUS",
+            [](B& b, const C& c) -> Reply {
+                Light l;
+                l.kind = LightKind::Spot;
+                commonLight(b, c, l);
+                l.lookpoint = c.vector("LOOKPOINT", l.lookpoint);
+                if (glm::length(l.lookpoint - l.position) <= 0)
+                    fail("LOOKPOINT must differ from POS", err::kVector, c.item("LOOKPOINT"));
+                if (c.has("ANGLE")) {
+                    float a = c.real("ANGLE", 45);
+                    if (a < 0 || a > 180) fail("ANGLE must be 0..180 degrees", 0, c.item("ANGLE"));
+                    l.cosAngle = static_cast<float>(std::cos(glm::radians(double(a))));
+                }
+                l.falloffRadius = c.real("FALLOFFRADIUS", l.falloffRadius);
+                if (l.falloffRadius < 0 || l.falloffRadius > 1)
+                    fail("FALLOFFRADIUS must be 0..1", 0, c.item("FALLOFFRADIUS"));
+                c.unsupportedIfGiven("LOOKP_ACTOR", "actors");
+                b.scene_.lights.push_back(l);
+                b.sceneChanged_ = true;
+                return {};
+            });
+        add("DIRECTIONALLIGHT",
+            "POS/A,DIR,COLOR,SIZE,SHADOW/S,ACTOR,FALLOFF,NOSTAR/S,NOFLARES/S,SHADOWMAP/S,"
+            "SHADOWMAPSIZE/N",
+            [](B& b, const C& c) -> Reply {
+                Light l;
+                l.kind = LightKind::Directional;
+                commonLight(b, c, l);
+                l.direction = c.vector("DIR", l.direction);
+                if (glm::length(l.direction) <= 0) fail("DIR must not be zero", err::kVector, c.item("DIR"));
+                b.scene_.lights.push_back(l);
+                b.sceneChanged_ = true;
+                return {};
+            });
+        notYet("FLARE", "POS/A,RADIUS/A,COLOR,TYPE,FUNCTION,EDGES/N,TILT", "lens flares");
+        notYet("STAR",
+               "SPIKES/N,RADIUS,HALORADIUS,INNERHALORADIUS,RANGE,RANDOM_SEED/N,TILT,COLOR,"
+               "RINGCOLOR,NOISE,BRIGHTNESS",
+               "light stars");
+
+        add("NEWSURFACE", "NAME/A,BRIGHT/S", [](B& b, const C& c) -> Reply {
+            Surface s;
+            s.name = c.text("NAME");
+            s.bright = c.flag("BRIGHT");
+            b.scene_.surfaces.push_back(s);
+            uint32_t index = static_cast<uint32_t>(b.scene_.surfaces.size() - 1);
+            b.surfaceNames_[s.name] = index;
+            b.currentSurface_ = index;
+            b.sceneChanged_ = true;
+            return {};
+        });
+        add("AMBIENT", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::ambient); });
+        add("DIFFUSE", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::diffuse); });
+        add("SPECULAR", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::specular); });
+        add("DIFFTRANS", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::difftrans); });
+        add("SPECTRANS", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::spectrans); });
+        add("REFLECT", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::reflect); });
+        add("TRANSPAR", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::transpar); });
+        add("REFEXP", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refexp, false); });
+        add("TRANSEXP", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transexp, false); });
+        add("TRANSLUC", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transluc, false); });
+        add("REFRINDEX", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refrindex, true); });
+        add("FOGLEN", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::foglen, false); });
+        notYet("IMTEXTURE",
+               "NAME/A,POS,ALIGN,SIZE,P1,P2,P3,P4,P5,P6,P7,P8,P9,P10,P11,P12,P13,P14,P15,P16,ACTOR",
+               "Imagine textures");
+        notYet("HYPERTEXTURE", "TYPE/A,POS,ALIGN,SIZE,P1,P2,P3,ACTOR", "hypertextures");
+        notYet("BRUSH", "NAME/A,TYPE/A,WRAP/A,POS/A,ALIGN/A,SIZE/A,REPEAT/S,MIRROR/S,SOFT/S,ACTOR",
+               "brushes");
+
+        add("SPHERE", "SURF/A,POS/A,RADIUS/A,ACTOR,FUZZY,INVERTED/S", [](B& b, const C& c) -> Reply {
+            Sphere s;
+            s.surface = surfaceIndex(b, c, "SURF");
+            s.center = c.vector("POS", s.center);
+            s.radius = c.real("RADIUS", 1);
+            if (!(s.radius > 0)) fail("RADIUS must be positive", 0, c.item("RADIUS"));
+            notAnActorYet(c);
+            if (c.real("FUZZY", 0) != 0) c.unsupportedIfGiven("FUZZY", "hypertextures");
+            b.scene_.group.spheres.push_back(s);
+            b.sceneChanged_ = true;
+            return {};
+        });
+        add("PLANE", "SURF/A,POS,NORM,ACTOR", [](B& b, const C& c) -> Reply {
+            Plane p;
+            p.surface = surfaceIndex(b, c, "SURF");
+            p.point = c.vector("POS", p.point);
+            glm::vec3 n = c.vector("NORM", p.normal);
+            if (glm::length(n) <= 0) fail("NORM must not be zero", err::kVector, c.item("NORM"));
+            // The original used NORM as given; a non-unit normal only made the shading wrong.
+            p.normal = glm::normalize(n);
+            notAnActorYet(c);
+            b.scene_.planes.push_back(p);
+            b.sceneChanged_ = true;
+            return {};
+        });
+        add("TRIANGLE", "SURF/A,P1/A,P2/A,P3/A,N1,N2,N3,ACTOR", [](B& b, const C& c) -> Reply {
+            uint32_t surface = surfaceIndex(b, c, "SURF");
+            glm::vec3 p[3] = {c.vector("P1", {}), c.vector("P2", {}), c.vector("P3", {})};
+            int normals = c.has("N1") + c.has("N2") + c.has("N3");
+            if (normals != 0 && normals != 3)
+                fail("give all three vertex normals N1, N2, N3 or none", 0,
+                     c.item(c.has("N1") ? (c.has("N2") ? "N2" : "N1") : "N3"));
+            glm::vec3 n[3] = {c.vector("N1", {}), c.vector("N2", {}), c.vector("N3", {})};
+            notAnActorYet(c);
+            for (int k = 0; normals == 3 && k < 3; ++k) {
+                const char* name = k == 0 ? "N1" : k == 1 ? "N2" : "N3";
+                if (glm::length(n[k]) <= 0) fail(std::string(name) + " must not be zero", err::kVector, c.item(name));
+                n[k] = glm::normalize(n[k]);
+            }
+            glm::dvec3 e1 = glm::dvec3(p[1]) - glm::dvec3(p[0]);
+            glm::dvec3 e2 = glm::dvec3(p[2]) - glm::dvec3(p[0]);
+            double area2 = glm::length(glm::cross(e1, e2));
+            double scale = std::max({glm::length(e1), glm::length(e2), 1e-30});
+            if (!(area2 > 1e-12 * scale * scale)) {
+                // The original accepted these silently and never hit them (its error 4 never
+                // fired); we drop them and say so.
+                c.warn("degenerate triangle (its points are repeated or on one line); dropped",
+                       err::kTriangle);
+                return {};
+            }
+            Group& g = b.scene_.group;
+            Triangle t;
+            t.surface = surface;
+            t.smooth = normals == 3;
+            for (int k = 0; k < 3; ++k) {
+                t.v[k] = static_cast<uint32_t>(g.vertices.size());
+                g.vertices.push_back(p[k]);
+                g.normals.push_back(normals == 3 ? n[k] : glm::vec3(0.0f));
+            }
+            g.triangles.push_back(t);
+            b.sceneChanged_ = true;
+            return {};
+        });
+        notYet("BOX", "SURF/A,POS/A,LOWBOUNDS,HIGHBOUNDS,ALIGN,ACTOR,INVERTED/S", "boxes");
+        notYet("CYLINDER", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENTOP/S,OPENBOTTOM/S", "cylinders");
+        notYet("CONE", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENBOTTOM/S", "cones");
+        notYet("SOR",
+               "SURF/A,POINTS/M/A,POS,SIZE,ALIGN,ACTOR,ACCURATE/S,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
+               "surfaces of revolution");
+        notYet("CSG", "OPERATOR,INVERTED/S", "constructive solid geometry");
+        notYet("LOADOBJ", "NAME/A,POS,ALIGN,SCALE,ACTOR,SURFACE", "object files");
+        notYet("NEWACTOR", "NAME/A,POS,ALIGN,SIZE", "actors");
+        notYet("POSITION", "FROM/A,TO/A,POS/A,TYPE", "actors");
+        notYet("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE", "actors");
+        notYet("SIZE", "FROM/A,TO/A,SIZE/A,TYPE", "actors");
+        return t;
+    }
+
+    static const std::vector<B::Handler>& table() {
+        static const std::vector<B::Handler> t = make();
+        return t;
+    }
+};
+
+SceneBuilder::SceneBuilder(DiagnosticEngine& diags) : diags_(diags) { resetAll(); }
+
+std::vector<std::string> SceneBuilder::commandNames() {
+    std::vector<std::string> names;
+    for (const Handler& h : CommandTable::table()) names.push_back(h.name);
+    return names;
+}
+
+void SceneBuilder::resetAll() {
+    scene_ = Scene{};
+    sceneChanged_ = true;
+    lastSnapshot_.reset();
+    surfaceNames_.clear();
+    currentSurface_.reset();
+    settings_ = Job{};
+    octreeDepth_ = 3;
+    minObjects_ = 3;
+    hyperstep_ = 0.1f;
+    brushPath_.clear();
+    texturePath_.clear();
+    objectPath_.clear();
+    lastJob_.reset();
+}
+
+uint32_t SceneBuilder::snapshot() {
+    bool sameOctree = lastSnapshot_ && program_.scenes[*lastSnapshot_].octreeDepth == octreeDepth_ &&
+                      program_.scenes[*lastSnapshot_].minObjects == minObjects_;
+    if (!sceneChanged_ && sameOctree) return *lastSnapshot_;
+    Scene s = scene_;
+    s.octreeDepth = octreeDepth_;
+    s.minObjects = minObjects_;
+    program_.scenes.push_back(std::move(s));
+    lastSnapshot_ = static_cast<uint32_t>(program_.scenes.size() - 1);
+    sceneChanged_ = false;
+    return *lastSnapshot_;
+}
+
+Reply SceneBuilder::send(const Command& command) {
+    auto located = [&](uint32_t offset, uint32_t length) {
+        if (command.columnsExact) return command.where.shifted(offset, std::max<uint32_t>(length, 1));
+        return command.where;
+    };
+    auto report = [&](const ArgError& e, bool warning = false) {
+        std::string message = e.message;
+        if (!command.columnsExact) message += "; in command " + quote(command.text);
+        Diagnostic d{warning ? Severity::Warning : Severity::Error, e.code,
+                     located(e.offset, e.length), message};
+        diags_.report(std::move(d));
+    };
+    auto failed = [&](const ArgError& e) {
+        report(e);
+        return Reply{e.code != 0 ? e.code : err::kSyntax, "", true};
+    };
+
+    if (quit_) return failed({"command after QUIT", 0, 0, 0});
+
+    auto split = splitItems(command.text);
+    if (auto* e = std::get_if<ArgError>(&split)) return failed(*e);
+    auto& items = std::get<std::vector<ArgItem>>(split);
+    if (items.empty()) return {};
+
+    std::string word = upper(items.front().text);
+    const Handler* handler = nullptr;
+    for (const Handler& h : CommandTable::table())
+        if (word == h.name) handler = &h;
+    if (!handler) {
+        std::string message = "unknown command " + quote(items.front().text);
+        if (word == "DISPLAY") message += " (documented, but never part of a released RayStorm)";
+        if (word == "INCLUDE" || word == "INCLUDEPATH")
+            message += " (INCLUDE belongs to the plain command form, not to commands sent from REXX)";
+        return failed({message, err::kUnknownCommand, items.front().offset, items.front().length});
+    }
+
+    std::vector<ArgItem> args(items.begin() + 1, items.end());
+    auto matched = matchTemplate(handler->parsed, args, static_cast<uint32_t>(command.text.size()));
+    if (auto* e = std::get_if<ArgError>(&matched)) {
+        ArgError withName = *e;
+        withName.message = std::string(handler->name) + ": " + e->message;
+        if (handler->parsed.empty() && !args.empty())
+            withName.message = std::string(handler->name) + " takes no arguments";
+        return failed(withName);
+    }
+    const Arguments& arguments = std::get<Arguments>(matched);
+    try {
+        Context context(arguments, command.where);
+        Reply reply = handler->run(*this, context);
+        for (ArgError w : context.warnings()) {
+            w.message = std::string(handler->name) + ": " + w.message;
+            w.offset = items.front().offset, w.length = items.front().length;
+            report(w, true);
+        }
+        return reply;
+    } catch (const CommandFailure& f) {
+        ArgError e = f.error;
+        if (e.length == 0) e.offset = items.front().offset, e.length = items.front().length;
+        e.message = std::string(handler->name) + ": " + e.message;
+        return failed(e);
+    }
+}
+
+Program SceneBuilder::finish() { return std::move(program_); }
+
+} // namespace rs::scene

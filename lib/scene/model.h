@@ -1,0 +1,147 @@
+// scene: the scene model. The builder fills it from the command stream; the scene file
+// writer turns it into the compiled file. Everything is in world coordinates, colours are
+// internal floats (1.0 = byte 255), defaults are RayStorm's (spec 1.3).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace rs::scene {
+
+using Color = glm::vec3;
+
+struct Surface {
+    std::string name;
+    Color ambient{1.0f};
+    Color diffuse{1.0f};
+    Color specular{1.0f};
+    Color difftrans{0.0f};
+    Color spectrans{1.0f};
+    Color reflect{0.0f};
+    Color transpar{0.0f};
+    float refexp = 12.0f;
+    float transexp = 12.0f;
+    float transluc = 0.0f;
+    float refrindex = 1.0f;
+    float foglen = 0.0f;
+    bool bright = false;
+};
+
+struct Sphere {
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+    uint32_t surface = 0;
+};
+
+struct Plane {
+    glm::vec3 point{0.0f};
+    glm::vec3 normal{0.0f, 1.0f, 0.0f}; // unit length
+    uint32_t surface = 0;
+};
+
+// A triangle of a group: indices into the group's vertices (and normals when smooth).
+struct Triangle {
+    std::array<uint32_t, 3> v{};
+    uint32_t surface = 0;
+    bool smooth = false;
+};
+
+// Bounded geometry that shares one octree.
+struct Group {
+    std::vector<Sphere> spheres;
+    std::vector<glm::vec3> vertices;
+    std::vector<glm::vec3> normals; // one per vertex (unused entries are zero)
+    std::vector<Triangle> triangles;
+};
+
+enum class LightKind { Point, Spot, Directional };
+
+struct Light {
+    LightKind kind = LightKind::Point;
+    glm::vec3 position{0.0f};
+    Color color{1.0f};
+    float size = 0.0f;
+    bool shadow = false;
+    float falloff = 0.0f;
+    glm::vec3 lookpoint{0.0f, 0.0f, 1.0f};
+    // The original keeps 45° converted to radians when ANGLE is omitted and compares it as a
+    // cosine: the effective default cone is arccos(0.7854) ≈ 38.24° (spec 1.3).
+    float cosAngle = 0.7854f;
+    float falloffRadius = 1.0f;
+    glm::vec3 direction{0.0f, 0.0f, 1.0f};
+};
+
+// Everything a STARTRENDER renders except the settings: what CLEANUP throws away.
+struct Scene {
+    std::vector<Surface> surfaces;
+    std::vector<Light> lights; // definition order
+    std::vector<Plane> planes;
+    Group group;
+    uint32_t octreeDepth = 3;
+    uint32_t minObjects = 3;
+};
+
+struct Camera {
+    glm::vec3 position{0.0f, 0.0f, -10.0f};
+    glm::vec3 viewpoint{0.0f};
+    glm::vec3 viewup{0.0f, 1.0f, 0.0f};
+    float fovX = 45.0f;
+    float fovY = 45.0f;
+    float focalDistance = 1.0f;
+    float aperture = 0.0f;
+};
+
+struct World {
+    Color background{0.0f};
+    Color ambient{0.0f};
+    bool randomJitter = false;
+    float fogLength = 0.0f;
+    float fogHeight = 0.0f;
+    Color fogColor{1.0f};
+};
+
+struct Antialias {
+    uint32_t samples = 1;
+    float filterWidth = 1.3f;
+    Color contrast{51.0f / 255.0f, 38.0f / 255.0f, 76.0f / 255.0f};
+};
+
+enum class PictureFormat { Ilbm, Png, Tga, Jpeg };
+
+struct Output {
+    std::string name;
+    PictureFormat format = PictureFormat::Ilbm;
+};
+
+// One STARTRENDER.
+struct Job {
+    uint32_t scene = 0;
+    uint32_t width = 128;
+    uint32_t height = 128;
+    Camera camera;
+    World world;
+    Antialias antialias;
+    uint32_t distribSamples = 1;
+    uint32_t distribSoftShadow = 1;
+    bool quick = false;
+    float timeFrom = 0.0f;
+    float timeTo = 0.0f;
+    // Inclusive rectangle, top-left origin, clamped to the image.
+    uint32_t left = 0, top = 0, right = 0, bottom = 0;
+    float hyperstep = 0.1f;
+    std::vector<Output> outputs;
+    uint32_t sourceLine = 0;
+};
+
+// What a script compiles to.
+struct Program {
+    std::string source;
+    std::vector<Scene> scenes;
+    std::vector<Job> jobs;
+};
+
+} // namespace rs::scene

@@ -1,0 +1,251 @@
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <glm/geometric.hpp>
+
+#include "octree/octree.h"
+#include "sceneio/scene_file.h"
+
+namespace rs::sceneio {
+
+SceneFile::~SceneFile() {
+    if (mapping_) munmap(mapping_, size_);
+}
+
+SceneFile::SceneFile(SceneFile&& other) noexcept
+    : path_(std::move(other.path_)), data_(other.data_), size_(other.size_),
+      mapping_(other.mapping_), buffer_(std::move(other.buffer_)), root_(other.root_) {
+    other.mapping_ = nullptr;
+    other.data_ = nullptr;
+    other.root_ = nullptr;
+    // A moved vector keeps its heap block, so data_ stays valid for buffered files.
+}
+
+namespace {
+
+Expected<const fb::SceneFile*> verify(const uint8_t* data, size_t size, const std::string& name) {
+    if (size < 8) return makeError(name + ": not a scene file (only " + std::to_string(size) + " bytes)");
+    if (!fb::SceneFileBufferHasIdentifier(data)) {
+        return makeError(name + ": not a RayStorm scene file (no RSB1 identifier; compile the script with rsc)");
+    }
+    flatbuffers::Verifier::Options options;
+    options.max_depth = 64;
+    options.max_tables = 10'000'000;
+    flatbuffers::Verifier verifier(data, size, options);
+    if (!fb::VerifySceneFileBuffer(verifier))
+        return makeError(name + ": corrupt scene file (the structure does not verify)");
+    const fb::SceneFile* root = fb::GetSceneFile(data);
+    if (auto v = validate(*root); !v) return makeError(name + ": " + v.error().message);
+    return root;
+}
+
+} // namespace
+
+Expected<SceneFile> SceneFile::open(const std::string& path) {
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return makeError("cannot open '" + path + "': " + std::strerror(errno));
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        return makeError("cannot read '" + path + "': not a regular file");
+    }
+    SceneFile file;
+    file.path_ = path;
+    file.size_ = static_cast<size_t>(st.st_size);
+    if (file.size_ > 0) {
+        void* m = mmap(nullptr, file.size_, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (m == MAP_FAILED) {
+            ::close(fd);
+            return makeError("cannot map '" + path + "': " + std::strerror(errno));
+        }
+        file.mapping_ = m;
+        file.data_ = static_cast<const uint8_t*>(m);
+    }
+    ::close(fd);
+    auto root = verify(file.data_, file.size_, path);
+    if (!root) return root.error();
+    file.root_ = *root;
+    return file;
+}
+
+Expected<SceneFile> SceneFile::fromBuffer(std::vector<uint8_t> buffer, std::string name) {
+    SceneFile file;
+    file.path_ = std::move(name);
+    file.buffer_ = std::move(buffer);
+    file.data_ = file.buffer_.data();
+    file.size_ = file.buffer_.size();
+    auto root = verify(file.data_, file.size_, file.path_);
+    if (!root) return root.error();
+    file.root_ = *root;
+    return file;
+}
+
+namespace {
+
+bool finite(const fb::Vec3* v) {
+    return v && std::isfinite(v->x()) && std::isfinite(v->y()) && std::isfinite(v->z());
+}
+bool finite(float f) { return std::isfinite(f); }
+glm::dvec3 toGlm(const fb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+template <class T> size_t sizeOf(const flatbuffers::Vector<T>* v) { return v ? v->size() : 0; }
+
+// Collects the first problem found; the message says where it is.
+struct Checker {
+    std::string problem;
+    bool operator()(bool ok, const std::string& what) {
+        if (!ok && problem.empty()) problem = what;
+        return ok;
+    }
+};
+
+void checkGroup(Checker& check, const fb::Group& g, size_t surfaces, const std::string& where) {
+    size_t vertices = sizeOf(g.vertices()), normals = sizeOf(g.normals());
+    if (g.spheres())
+        for (size_t i = 0; i < g.spheres()->size(); ++i) {
+            const fb::Sphere* s = g.spheres()->Get(static_cast<flatbuffers::uoffset_t>(i));
+            std::string at = where + " sphere " + std::to_string(i);
+            check(finite(&s->center()) && finite(s->radius()) && s->radius() > 0, at + " has a bad centre or radius");
+            check(s->surface() < surfaces, at + " names surface " + std::to_string(s->surface()) + " of " + std::to_string(surfaces));
+        }
+    if (g.vertices())
+        for (const fb::Vec3* v : *g.vertices()) check(finite(v), where + " has a vertex that is not finite");
+    if (g.normals())
+        for (const fb::Vec3* v : *g.normals()) check(finite(v), where + " has a normal that is not finite");
+    check(normals == 0 || normals == vertices, where + " has " + std::to_string(normals) + " normals for " + std::to_string(vertices) + " vertices");
+    size_t triangles = sizeOf(g.triangles());
+    if (g.triangles())
+        for (size_t i = 0; i < triangles; ++i) {
+            const fb::Triangle* t = g.triangles()->Get(static_cast<flatbuffers::uoffset_t>(i));
+            std::string at = where + " triangle " + std::to_string(i);
+            check(t->v0() < vertices && t->v1() < vertices && t->v2() < vertices, at + " has a vertex index out of range");
+            check((t->surface_flags() & 0x7FFFFFFFu) < surfaces, at + " names a surface out of range");
+            check(!(t->surface_flags() & 0x80000000u) || normals == vertices, at + " is smooth but the group has no normals");
+        }
+    const fb::Octree& o = *g.octree();
+    if (!o.built()) return;
+    size_t primitives = sizeOf(g.spheres()) + triangles;
+    size_t nodes = sizeOf(o.nodes()), refs = sizeOf(o.refs());
+    check(nodes >= 1, where + " octree has no root");
+    check(finite(o.bounds_min()) && finite(o.bounds_max()), where + " octree bounds are not finite");
+    for (int a = 0; a < 3; ++a) {
+        float lo = a == 0 ? o.bounds_min()->x() : a == 1 ? o.bounds_min()->y() : o.bounds_min()->z();
+        float hi = a == 0 ? o.bounds_max()->x() : a == 1 ? o.bounds_max()->y() : o.bounds_max()->z();
+        check(lo <= hi, where + " octree bounds are inverted");
+    }
+    if (!check.problem.empty() || nodes == 0) return;
+    // Children always come after their parent, so walking the nodes in order gives every
+    // node's depth and a corrupt file cannot make traversal loop or overflow its stack.
+    std::vector<uint8_t> depth(nodes, 0);
+    for (size_t i = 0; i < nodes && check.problem.empty(); ++i) {
+        const fb::OctreeNode* n = o.nodes()->Get(static_cast<flatbuffers::uoffset_t>(i));
+        std::string at = where + " octree node " + std::to_string(i);
+        if (n->count() == octree::kInner) {
+            if (!check(n->first() > i && n->first() <= nodes - 8 && nodes >= 8, at + " has children out of range")) break;
+            if (!check(depth[i] < octree::kMaxDepth, at + " is deeper than " + std::to_string(octree::kMaxDepth))) break;
+            for (uint32_t c = 0; c < 8; ++c)
+                depth[n->first() + c] = std::max<uint8_t>(depth[n->first() + c], depth[i] + 1);
+        } else {
+            if (!check(n->first() <= refs && n->count() <= refs - n->first(), at + " has references out of range")) break;
+        }
+    }
+    if (o.refs())
+        for (uint32_t r : *o.refs()) {
+            if (!check(r < primitives, where + " octree references primitive " + std::to_string(r) + " of " + std::to_string(primitives))) break;
+        }
+}
+
+} // namespace
+
+Expected<void> validate(const fb::SceneFile& file) {
+    Checker check;
+    if (file.format_version() != kFormatVersion) {
+        return makeError("scene file format version " + std::to_string(file.format_version()) +
+                         ", this rsrun reads version " + std::to_string(kFormatVersion) +
+                         " (recompile the script with this rsc)");
+    }
+    size_t sceneCount = sizeOf(file.scenes());
+    if (file.scenes())
+        for (size_t si = 0; si < sceneCount && check.problem.empty(); ++si) {
+            const fb::Scene& s = *file.scenes()->Get(static_cast<flatbuffers::uoffset_t>(si));
+            std::string where = "scene " + std::to_string(si);
+            size_t surfaces = sizeOf(s.surfaces());
+            if (s.surfaces())
+                for (const fb::Surface* sf : *s.surfaces()) {
+                    bool ok = finite(sf->ambient()) && finite(sf->diffuse()) && finite(sf->specular()) &&
+                              finite(sf->difftrans()) && finite(sf->spectrans()) && finite(sf->reflect()) &&
+                              finite(sf->transpar()) && finite(sf->refexp()) && finite(sf->transexp()) &&
+                              finite(sf->transluc()) && finite(sf->refrindex()) && finite(sf->foglen()) &&
+                              sf->refrindex() > 0;
+                    check(ok, where + " has a surface with a value that is not finite");
+                }
+            if (s.lights())
+                for (const fb::Light* l : *s.lights()) {
+                    bool ok = finite(l->position()) && finite(l->color()) && finite(l->lookpoint()) &&
+                              finite(l->direction()) && finite(l->size()) && finite(l->falloff()) &&
+                              finite(l->cos_angle()) && finite(l->falloff_radius()) &&
+                              static_cast<int>(l->kind()) <= static_cast<int>(fb::LightKind::MAX);
+                    check(ok, where + " has a light with a bad value");
+                }
+            if (s.planes())
+                for (const fb::Plane* p : *s.planes()) {
+                    check(finite(&p->point()) && finite(&p->normal()) && glm::length(toGlm(p->normal())) > 0.5,
+                          where + " has a plane with a bad point or normal");
+                    check(p->surface() < surfaces, where + " has a plane naming a surface out of range");
+                }
+            check(sizeOf(s.groups()) >= 1, where + " has no geometry group");
+            if (s.groups())
+                for (size_t gi = 0; gi < s.groups()->size(); ++gi)
+                    checkGroup(check, *s.groups()->Get(static_cast<flatbuffers::uoffset_t>(gi)), surfaces,
+                               where + " group " + std::to_string(gi));
+        }
+    if (file.jobs())
+        for (size_t ji = 0; ji < file.jobs()->size() && check.problem.empty(); ++ji) {
+            const fb::Job& j = *file.jobs()->Get(static_cast<flatbuffers::uoffset_t>(ji));
+            std::string where = "job " + std::to_string(ji);
+            check(j.scene() < sceneCount, where + " names scene " + std::to_string(j.scene()) + " of " + std::to_string(sceneCount));
+            check(j.width() >= 1 && j.width() <= 32768 && j.height() >= 1 && j.height() <= 32768,
+                  where + " has a bad resolution");
+            check(j.box_left() <= j.box_right() && j.box_right() < j.width() && j.box_top() <= j.box_bottom() &&
+                      j.box_bottom() < j.height(),
+                  where + " has a render box outside the picture");
+            const fb::Camera& c = *j.camera();
+            bool camOk = finite(c.position()) && finite(c.viewpoint()) && finite(c.viewup()) &&
+                         c.fov_x() > 0 && c.fov_x() < 180 && c.fov_y() > 0 && c.fov_y() < 180 &&
+                         finite(c.focal_distance()) && finite(c.aperture());
+            if (check(camOk, where + " has a bad camera")) {
+                glm::dvec3 dir = toGlm(*c.viewpoint()) - toGlm(*c.position());
+                glm::dvec3 up = toGlm(*c.viewup());
+                bool frame = glm::length(dir) > 0 && glm::length(up) > 0 &&
+                             glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) >= 1e-6;
+                check(frame, where + " has a camera whose view direction is parallel to its up vector");
+            }
+            const fb::World& w = *j.world();
+            check(finite(w.background()) && finite(w.ambient()) && finite(w.fog_color()) &&
+                      finite(w.fog_length()) && w.fog_length() >= 0 && finite(w.fog_height()),
+                  where + " has a bad world setting");
+            const fb::Antialias& a = *j.antialias();
+            check(a.samples() >= 1 && a.samples() <= 8 && finite(a.filter_width()) && a.filter_width() > 0 &&
+                      finite(a.contrast()),
+                  where + " has bad antialiasing settings");
+            check(j.distrib_samples() >= 1 && j.distrib_samples() <= 8 && j.distrib_softshadow() >= 1 &&
+                      j.distrib_softshadow() <= 8,
+                  where + " has bad DISTRIB settings");
+            check(finite(j.time_from()) && finite(j.time_to()) && j.time_from() <= j.time_to(),
+                  where + " has a bad time interval");
+            if (j.outputs())
+                for (const fb::Output* o : *j.outputs())
+                    check(o->name() && o->name()->size() > 0 &&
+                              static_cast<int>(o->format()) <= static_cast<int>(fb::PictureFormat::MAX),
+                          where + " has a bad output");
+        }
+    if (!check.problem.empty()) return makeError("corrupt scene file: " + check.problem);
+    return {};
+}
+
+} // namespace rs::sceneio

@@ -1,0 +1,25 @@
+// script: the plain command form of a scene script: one RayStorm command per line, `//`
+// comments to the end of a line, blank lines ignored (the PC version's language, with
+// Amiga ReadArgs argument rules).
+#pragma once
+
+#include "base/diagnostics.h"
+#include "base/source.h"
+#include "script/command.h"
+
+namespace rs {
+
+struct PlainOptions {
+    // Stop after this many errors; each line is independent, so later lines still get checked.
+    size_t maxErrors = 20;
+};
+
+// Sends every command of `file` to `host`. Returns false if any command failed.
+bool runPlain(const SourceFile& file, CommandHost& host, DiagnosticEngine& diags,
+              const PlainOptions& options = {});
+
+// The command text of one line: the line without its `//` comment (a `//` inside a quoted
+// item does not start a comment), or empty for a blank or comment line.
+std::string_view commandText(std::string_view line);
+
+} // namespace rs

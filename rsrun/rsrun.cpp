@@ -1,0 +1,90 @@
+// rsrun: renders the jobs of a compiled scene file.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "base/progress.h"
+#include "render/jobs.h"
+#include "sceneio/scene_file.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"rsrun: render the jobs of a RayStorm scene file (.rsb, made by rsc)"};
+    app.set_version_flag("--version", std::string("rsrun ") + RS_VERSION_STRING);
+    std::string input, directory = ".", output;
+    int job = -1;
+    unsigned threads = 0;
+    bool list = false, quiet = false, stats = false;
+    app.add_option("scene", input, "The scene file to render")->required();
+    app.add_option("-C,--directory", directory, "Write SAVEPIC pictures relative to this directory (default: .)");
+    app.add_option("--job", job, "Render only this job (see --list)")->check(CLI::NonNegativeNumber);
+    app.add_option("-o,--output", output, "Write the picture to this file instead (format from its extension; needs --job unless the file has one job)");
+    app.add_flag("--list", list, "List the jobs and exit");
+    app.add_option("--threads", threads, "Render with this many threads (default: every core)")->check(CLI::PositiveNumber);
+    app.add_flag("-q,--quiet", quiet, "No progress line");
+    app.add_flag("--stats", stats, "Print rays traced by kind, time and rays per second on stderr");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return e.get_exit_code() == 0 ? code : 2;
+    }
+
+    auto file = rs::sceneio::SceneFile::open(input);
+    if (!file) {
+        std::cerr << "rsrun: error: " << file.error().message << '\n';
+        return 1;
+    }
+    const rs::fb::SceneFile& root = file->root();
+    uint32_t jobs = root.jobs() ? root.jobs()->size() : 0;
+    if (list) {
+        rs::render::listJobs(root, std::cout);
+        return 0;
+    }
+    if (job >= 0 && static_cast<uint32_t>(job) >= jobs) {
+        std::cerr << "rsrun: error: there is no job " << job << " (the file has " << jobs << ")\n";
+        return 2;
+    }
+    if (!output.empty() && job < 0) {
+        if (jobs != 1) {
+            std::cerr << "rsrun: error: -o needs --job N: the file has " << jobs << " jobs\n";
+            return 2;
+        }
+        job = 0;
+    }
+
+    int status = 0;
+    auto run = [&](uint32_t index) {
+        rs::ProgressLine progress("job " + std::to_string(index), !quiet);
+        rs::render::RenderOptions options;
+        options.threads = threads;
+        options.progress = [&progress](double f) { progress.update(f); };
+        rs::render::RenderStats s;
+        auto done = output.empty() ? rs::render::renderToOutputs(root, index, directory, options, &s)
+                                   : rs::render::renderToFile(root, index, output, options, &s);
+        progress.finish();
+        if (!done) {
+            std::cerr << "rsrun: error: job " << index << ": " << done.error().message << '\n';
+            status = 1;
+        }
+        if (stats) {
+            std::cerr << "job " << index << ": ";
+            rs::render::printStats(s, std::cerr);
+        }
+    };
+    if (job >= 0) {
+        run(static_cast<uint32_t>(job));
+    } else {
+        bool any = false;
+        for (uint32_t i = 0; i < jobs; ++i) {
+            const rs::fb::Job& j = *root.jobs()->Get(i);
+            if (!j.outputs() || j.outputs()->size() == 0) {
+                if (!quiet) std::cerr << "rsrun: note: job " << i << " has no SAVEPIC; skipped (render it with --job " << i << " -o FILE)\n";
+                continue;
+            }
+            any = true;
+            run(i);
+        }
+        if (!any && jobs == 0) std::cerr << "rsrun: note: the scene file has no jobs (no STARTRENDER)\n";
+    }
+    return status;
+}

@@ -1,0 +1,1 @@
+rs_add_test(render_test SOURCES analytic_test.cpp golden_test.cpp LIBS rs_test_support)

@@ -1,0 +1,4 @@
+add_library(rs_test_support STATIC test_support.cpp)
+target_include_directories(rs_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rs_test_support PUBLIC rs_compiler rs_render rs_sceneio rs_image GTest::gtest)
+target_compile_definitions(rs_test_support PRIVATE RS_SHARED_DIR="${RS_SHARED_DIR}")
