@@ -1,4 +1,6 @@
 add_library(rs_sceneio STATIC
+  geometry_check.cpp
+  geometry_writer.cpp
   reader.cpp
   writer.cpp
 )
