@@ -1,5 +1,7 @@
 #include "compiler/compiler.h"
 
+#include <filesystem>
+
 #include "scene/builder.h"
 #include "sceneio/scene_file.h"
 #include "base/error_codes.h"
@@ -27,7 +29,10 @@ bool runScript(const SourceFile& file, CommandHost& host, DiagnosticEngine& diag
 
 std::optional<scene::Program> compileScript(const SourceFile& file, DiagnosticEngine& diags,
                                             const CompileOptions& options) {
-    scene::SceneBuilder builder(diags);
+    scene::BuilderOptions builderOptions;
+    std::filesystem::path dir = std::filesystem::path(file.path()).parent_path();
+    builderOptions.scriptDirectory = dir.empty() ? "." : dir.string();
+    scene::SceneBuilder builder(diags, builderOptions);
     size_t errors = diags.errorCount();
     bool ok = runScript(file, builder, diags, options);
     scene::Program program = builder.finish();

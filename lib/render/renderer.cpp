@@ -22,9 +22,12 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     Camera camera(glm::dvec3(toGlm(*cam.position())), glm::dvec3(toGlm(*cam.viewpoint())),
                   glm::dvec3(toGlm(*cam.viewup())), cam.fov_x(), cam.fov_y(), job.width(),
                   job.height());
-    Shader shader(scene, job);
+    Shader shader(file, scene, job);
 
+    // Pixels outside the render box keep the backdrop (or black).
     Image image = Image::blank(job.width(), job.height(), 3);
+    for (uint32_t row = 0; row < job.height(); ++row)
+        for (uint32_t x = 0; x < job.width(); ++x) toBytes(shader.backdropAt({x, row}), image.pixel(x, row));
     const uint32_t top = job.box_top(), bottom = job.box_bottom();
     const uint32_t left = job.box_left(), right = job.box_right();
     const uint32_t rows = bottom - top + 1;
@@ -35,7 +38,7 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
         RayCounts& local = counts.local();
         for (uint32_t row = range.begin(); row != range.end(); ++row) {
             for (uint32_t x = left; x <= right; ++x) {
-                Color c = shader.primary(camera.pixelRay(x, row), local);
+                Color c = shader.primary(camera.pixelRay(x, row), {x, row}, local);
                 toBytes(c, image.pixel(x, row));
             }
             uint32_t done = ++rowsDone;

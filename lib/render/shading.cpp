@@ -18,11 +18,38 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 bool anyAbove(const Color& c, float limit) { return c.r > limit || c.g > limit || c.b > limit; }
 
-Surface unpack(const fb::Surface& s) {
-    return Surface{toGlm(*s.ambient()), toGlm(*s.diffuse()), toGlm(*s.specular()),
-                   toGlm(*s.difftrans()), toGlm(*s.spectrans()), toGlm(*s.reflect()),
-                   toGlm(*s.transpar()), s.refexp(), s.transexp(), s.transluc(), s.refrindex(),
-                   s.foglen(), s.bright()};
+texture::BrushImageView pictureView(const fb::SceneFile& file, int64_t index) {
+    if (index < 0 || !file.pictures()) return {};
+    const fb::Picture& p = *file.pictures()->Get(static_cast<flatbuffers::uoffset_t>(index));
+    return {p.width(), p.height(), p.channels(), p.pixels()->data()};
+}
+
+texture::TextureAxes unpack(const fb::Axes& a) {
+    return {toGlm(*a.position()), toGlm(*a.x()), toGlm(*a.y()), toGlm(*a.z()), toGlm(*a.size())};
+}
+
+Surface unpack(const fb::SceneFile& file, const fb::Surface& s) {
+    Surface out;
+    out.material = Material{toGlm(*s.ambient()), toGlm(*s.diffuse()), toGlm(*s.specular()),
+                            toGlm(*s.difftrans()), toGlm(*s.spectrans()), toGlm(*s.reflect()),
+                            toGlm(*s.transpar()), s.refexp(), s.transexp(), s.transluc(),
+                            s.refrindex(), s.foglen(), s.bright()};
+    if (s.brushes())
+        for (const fb::Brush* b : *s.brushes()) {
+            texture::Brush m;
+            m.type = static_cast<texture::BrushType>(b->type());
+            m.wrap = static_cast<texture::BrushWrap>(b->wrap());
+            m.axes = unpack(*b->axes());
+            m.repeat = b->repeat(), m.mirror = b->mirror(), m.soft = b->soft();
+            out.brushes.push_back({m, pictureView(file, b->picture())});
+        }
+    if (s.textures())
+        for (const fb::Texture* t : *s.textures()) {
+            SurfaceTexture st{static_cast<texture::Kind>(t->kind()), {}, unpack(*t->axes())};
+            for (int k = 0; k < texture::kParameterSlots; ++k) st.parameters[k] = t->parameters()->Get(k);
+            out.textures.push_back(st);
+        }
+    return out;
 }
 
 Light unpack(const fb::Light& l) {
@@ -64,23 +91,67 @@ RayCounts& RayCounts::operator+=(const RayCounts& o) {
     return *this;
 }
 
-Shader::Shader(const fb::Scene& scene, const fb::Job& job) : geometry_(scene), quick_(job.quick()) {
+Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job)
+    : geometry_(scene), width_(job.width()), height_(job.height()), quick_(job.quick()) {
     if (scene.surfaces())
-        for (const fb::Surface* s : *scene.surfaces()) surfaces_.push_back(unpack(*s));
+        for (const fb::Surface* s : *scene.surfaces()) surfaces_.push_back(unpack(file, *s));
     if (scene.lights())
         for (auto it = scene.lights()->rbegin(); it != scene.lights()->rend(); ++it)
             lights_.push_back(unpack(**it));
     const fb::World& w = *job.world();
     world_ = World{toGlm(*w.background()), toGlm(*w.ambient()), w.fog_length(), w.fog_height(),
-                   toGlm(*w.fog_color())};
+                   toGlm(*w.fog_color()), pictureView(file, w.backdrop()),
+                   pictureView(file, w.reflection_map())};
 }
 
-Color Shader::primary(const Ray& ray, RayCounts& counts) const {
+Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts) const {
     ++counts.primary;
-    return trace(ray, 1, Color(1.0f), false, PrimitiveId{}, RayKind::Primary, counts, nullptr);
+    return trace(ray, Path{1, Color(1.0f), false, pixel}, PrimitiveId{}, RayKind::Primary, counts,
+                 nullptr);
 }
 
-Color Shader::background(const Ray&) const { return world_.background; }
+Color Shader::backdropAt(PixelPosition pixel) const {
+    const texture::BrushImageView& b = world_.backdrop;
+    if (!b.pixels) return Color(0.0f);
+    texture::PixelPosition at{static_cast<unsigned>(uint64_t{pixel.column} * b.width / width_),
+                              static_cast<unsigned>(uint64_t{pixel.row} * b.height / height_), 0.0, 0.0};
+    return texture::sampleBrush(b, at, false);
+}
+
+// The latitude-longitude map of spec 3.7: +y is the top row, the seam on +x, bilinear with
+// wrap-around.
+Color Shader::environment(const glm::vec3& d) const {
+    const texture::BrushImageView& m = world_.reflectionMap;
+    if (!m.pixels) return world_.background;
+    double v = std::acos(std::clamp(double(d.y), -1.0, 1.0)) / M_PI;
+    double u = 0.0;
+    double ring = std::sin(M_PI * v);
+    if (ring > 1e-9) {
+        double t = std::acos(std::clamp(double(d.x) / ring, -1.0, 1.0)) / (2.0 * M_PI);
+        u = d.z > 0.0f ? 1.0 - t : t;
+    }
+    double x = u * m.width, y = v * m.height;
+    double fx = std::floor(x), fy = std::floor(y);
+    auto wrap = [](double c, unsigned n) {
+        long i = static_cast<long>(c) % static_cast<long>(n);
+        return static_cast<unsigned>(i < 0 ? i + n : i);
+    };
+    texture::PixelPosition at{wrap(fx, m.width), wrap(fy, m.height), x - fx, y - fy};
+    return texture::sampleBrush(m, at, true);
+}
+
+Material Shader::materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal) const {
+    const Surface& s = surfaces_[surface];
+    Material m = s.material;
+    if (s.brushes.empty() && s.textures.empty()) return m;
+    texture::Patch patch{normal, m.diffuse, m.reflect, m.transpar, m.specular, m.difftrans};
+    for (const SurfaceBrush& b : s.brushes) texture::applyBrush(b.mapping, b.image, point, patch);
+    for (const SurfaceTexture& t : s.textures) texture::apply(t.kind, t.parameters, t.axes, point, patch);
+    m.diffuse = patch.diffuse, m.reflect = patch.reflect, m.transpar = patch.transpar;
+    m.specular = patch.specular, m.difftrans = patch.difftrans;
+    normal = patch.normal;
+    return m;
+}
 
 Color Shader::fogHit(const Ray& ray, float distance, const Color& c) const {
     if (!(world_.fogLength > kEpsilon)) return c;
@@ -93,16 +164,20 @@ Color Shader::fogHit(const Ray& ray, float distance, const Color& c) const {
 
 Color Shader::fogMiss(const Ray& ray, const Color& c) const { return fogHit(ray, kInfinity, c); }
 
-Color Shader::trace(const Ray& ray, int depth, const Color& contribution, bool inside,
-                    PrimitiveId exclude, RayKind kind, RayCounts& counts, float* distance) const {
+Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
+                    RayCounts& counts, float* distance) const {
     Hit hit;
     if (!geometry_.intersect(ray, 0.0f, kInfinity, exclude, hit, counts.trace)) {
         if (distance) *distance = kInfinity;
-        (void)kind; // backdrop and reflection map will tell the kinds apart
-        return fogMiss(ray, background(ray));
+        // Primary and refracted rays see the backdrop behind the pixel, undistorted, as the
+        // original did; reflections see the reflection map.
+        Color behind = kind == RayKind::Reflected ? environment(ray.direction)
+                       : world_.backdrop.pixels ? backdropAt(path.pixel)
+                                                : world_.background;
+        return fogMiss(ray, behind);
     }
     if (distance) *distance = hit.t;
-    return fogHit(ray, hit.t, shade(ray, hit, depth, contribution, inside, counts));
+    return fogHit(ray, hit.t, shade(ray, hit, path, counts));
 }
 
 Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
@@ -116,7 +191,8 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
         Hit hit;
         if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace)) return light;
         SurfacePoint sp = geometry_.surfacePoint(ray, hit);
-        const Color& filter = surfaces_[sp.surface].transpar;
+        glm::vec3 normal = sp.shadingNormal; // only textures that bend it look at it here
+        const Color filter = materialAt(sp.surface, sp.position, normal).transpar;
         if (!anyAbove(filter, kEpsilon)) return Color(0.0f);
         light *= filter;
         if (!anyAbove(light, kEpsilon)) return Color(0.0f);
@@ -124,16 +200,15 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
     }
 }
 
-Color Shader::shade(const Ray& ray, const Hit& hit, int depth, const Color& contribution,
-                    bool inside, RayCounts& counts) const {
+Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const {
     SurfacePoint sp = geometry_.surfacePoint(ray, hit);
-    const Surface s = surfaces_[sp.surface];
     const glm::vec3 d = ray.direction;
     const glm::vec3 h = sp.position;
     // Surfaces are two-sided: both normals face the incoming ray.
     glm::vec3 g = sp.geometricNormal, n = sp.shadingNormal;
     if (glm::dot(d, g) > 0.0f) g = -g;
     if (glm::dot(d, n) > 0.0f) n = -n;
+    const Material s = materialAt(sp.surface, h, n);
 
     Color c = s.ambient * world_.ambient;
     float k = -glm::dot(d, n);
@@ -200,17 +275,17 @@ Color Shader::shade(const Ray& ray, const Hit& hit, int depth, const Color& cont
     }
 
     if (quick_) {
-        if (anyAbove(s.reflect, kEpsilon)) c += s.reflect * fogMiss(Ray{h, r}, background(Ray{h, r}));
+        if (anyAbove(s.reflect, kEpsilon)) c += s.reflect * fogMiss(Ray{h, r}, environment(r));
         return c;
     }
-    if (depth >= kMaxDepth) return c;
+    if (path.depth >= kMaxDepth) return c;
 
     if (anyAbove(s.transpar, kEpsilon)) {
-        Color next = s.transpar * contribution;
+        Color next = s.transpar * path.contribution;
         if (anyAbove(next, kContributionCutoff)) {
             // Whether the ray is inside follows the path (it flips at every refraction), so
             // an open slab of two planes refracts in and out like a closed solid.
-            float eta = inside ? s.refrindex : 1.0f / s.refrindex;
+            float eta = path.inside ? s.refrindex : 1.0f / s.refrindex;
             float c2 = 1.0f - eta * eta * (1.0f - k * k);
             // Total internal reflection: the original adds nothing from this branch.
             if (c2 >= 0.0f) {
@@ -219,8 +294,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, int depth, const Color& cont
                 Ray refracted{h + offset * side, dir};
                 ++counts.refracted;
                 float lambda;
-                Color ct = trace(refracted, depth + 1, next, !inside, PrimitiveId{},
-                                 RayKind::Refracted, counts, &lambda);
+                Color ct = trace(refracted, Path{path.depth + 1, next, !path.inside, path.pixel},
+                                 PrimitiveId{}, RayKind::Refracted, counts, &lambda);
                 if (lambda < kInfinity && s.foglen > kEpsilon) {
                     float f = std::pow(0.5f, lambda / s.foglen);
                     ct = f * ct + (1.0f - f) * s.transpar;
@@ -233,12 +308,12 @@ Color Shader::shade(const Ray& ray, const Hit& hit, int depth, const Color& cont
     }
 
     if (anyAbove(s.reflect, kEpsilon)) {
-        Color next = s.reflect * contribution;
+        Color next = s.reflect * path.contribution;
         if (anyAbove(next, kContributionCutoff)) {
             ++counts.reflected;
             Ray reflected{h + offset * g, r};
-            c += s.reflect * trace(reflected, depth + 1, next, inside, hit.primitive,
-                                   RayKind::Reflected, counts, nullptr);
+            c += s.reflect * trace(reflected, Path{path.depth + 1, next, path.inside, path.pixel},
+                                   hit.primitive, RayKind::Reflected, counts, nullptr);
         }
     }
     return c;

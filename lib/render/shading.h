@@ -9,15 +9,35 @@
 #include <glm/vec3.hpp>
 
 #include "render/geometry.h"
+#include "texture/brush.h"
+#include "texture/texture.h"
 
 namespace rs::render {
 
 using Color = glm::vec3;
 
-struct Surface {
+// The attributes shading reads at a hit, after brushes and textures have had their say.
+struct Material {
     Color ambient, diffuse, specular, difftrans, spectrans, reflect, transpar;
     float refexp, transexp, transluc, refrindex, foglen;
     bool bright;
+};
+
+struct SurfaceTexture {
+    texture::Kind kind;
+    texture::Parameters parameters;
+    texture::TextureAxes axes;
+};
+
+struct SurfaceBrush {
+    texture::Brush mapping;
+    texture::BrushImageView image; // pixels in the mapped scene file
+};
+
+struct Surface {
+    Material material;
+    std::vector<SurfaceBrush> brushes;
+    std::vector<SurfaceTexture> textures;
 };
 
 struct Light {
@@ -38,6 +58,13 @@ struct World {
     float fogLength;
     float fogHeight;
     Color fogColor;
+    texture::BrushImageView backdrop;      // empty when there is none
+    texture::BrushImageView reflectionMap; // empty when there is none
+};
+
+// Where a primary ray's pixel is, for the backdrop that shows through transparent objects.
+struct PixelPosition {
+    uint32_t column = 0, row = 0;
 };
 
 // Rays traced, by kind.
@@ -50,28 +77,43 @@ struct RayCounts {
 // Everything one render job shades with; shared read-only by all threads.
 class Shader {
   public:
-    Shader(const fb::Scene& scene, const fb::Job& job);
+    Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job);
 
-    // The colour seen along a primary ray.
-    Color primary(const Ray& ray, RayCounts& counts) const;
+    // The colour seen along a primary ray through `pixel`.
+    Color primary(const Ray& ray, PixelPosition pixel, RayCounts& counts) const;
+
+    // The backdrop's colour at a pixel (nearest neighbour, scaled to the picture size), or
+    // black without one: what pixels outside the render box show.
+    Color backdropAt(PixelPosition pixel) const;
 
   private:
     enum class RayKind { Primary, Reflected, Refracted };
 
-    Color trace(const Ray& ray, int depth, const Color& contribution, bool inside,
-                PrimitiveId exclude, RayKind kind, RayCounts& counts, float* distance) const;
-    Color shade(const Ray& ray, const Hit& hit, int depth, const Color& contribution, bool inside,
-                RayCounts& counts) const;
+    // The state a ray carries down the tree.
+    struct Path {
+        int depth;
+        Color contribution;
+        bool inside; // flips at every refraction
+        PixelPosition pixel;
+    };
+
+    Color trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
+                RayCounts& counts, float* distance) const;
+    Color shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const;
+    // The surface's attributes at a point, with its brushes and textures applied; they may
+    // also bend the shading normal.
+    Material materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal) const;
+    Color environment(const glm::vec3& direction) const;
     // The light that reaches `from` from a light at distance `distance` along `toLight`,
     // filtered by every transparent surface in between; zero when something opaque blocks it.
     Color transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
                       PrimitiveId exclude, Color light, RayCounts& counts) const;
-    Color background(const Ray& ray) const;
     Color fogHit(const Ray& ray, float distance, const Color& c) const;
     Color fogMiss(const Ray& ray, const Color& c) const;
 
     SceneGeometry geometry_;
     std::vector<Surface> surfaces_;
+    uint32_t width_, height_;
     std::vector<Light> lights_; // newest first, the order RayStorm evaluates them in
     World world_;
     bool quick_;

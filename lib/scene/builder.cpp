@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <variant>
 
@@ -10,6 +11,8 @@
 #include <glm/trigonometric.hpp>
 
 #include "base/error_codes.h"
+#include "image/image.h"
+#include "scene/search.h"
 #include "script/readargs.h"
 
 namespace rs::scene {
@@ -154,6 +157,39 @@ struct CommandTable {
 
     static void notAnActorYet(const C& c) { c.unsupportedIfGiven("ACTOR", "actors"); }
 
+    // Finds and reads a picture once per file; `notFound` is the RayStorm number for a file
+    // that is not there (9 for brushes, 11 for backdrops and reflection maps).
+    static uint32_t loadPicture(B& b, const C& c, std::string_view arg, int notFound) {
+        std::string name = c.text(arg);
+        auto path = findFile(name, b.options_.scriptDirectory, b.brushPath_);
+        if (!path) {
+            std::string tried;
+            for (const std::string& p : searchCandidates(name, b.options_.scriptDirectory, b.brushPath_))
+                tried += (tried.empty() ? "" : ", ") + p;
+            fail("cannot find picture " + quote(name) + " (looked for " + tried + ")", notFound,
+                 c.item(arg));
+        }
+        std::error_code ec;
+        std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+        if (ec) key = *path;
+        if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
+        auto image = readImage(*path);
+        if (!image) fail(image.error().message, err::kPictureRead, c.item(arg));
+        Picture p{*path, image->width, image->height, image->channels, std::move(image->pixels)};
+        b.program_.pictures.push_back(std::move(p));
+        uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
+        b.picturesByPath_[key] = index;
+        b.noteDependency(*path);
+        return index;
+    }
+
+    static glm::vec3 axisSize(const C& c, std::string_view arg, glm::vec3 fallback) {
+        glm::vec3 size = c.vector(arg, fallback);
+        if (size.x == 0 || size.y == 0 || size.z == 0)
+            fail(std::string(arg) + " must not have a zero component", err::kVector, c.item(arg));
+        return size;
+    }
+
     static Reply colorAttribute(B& b, const C& c, Color Surface::*field) {
         Surface& s = currentSurface(b);
         s.*field = c.color("COLOR", s.*field);
@@ -259,8 +295,9 @@ struct CommandTable {
                 if (n.fogLength < 0) fail("FOGLEN must not be negative", 0, c.item("FOGLEN"));
                 n.fogHeight = c.real("FOGHEIGHT", n.fogHeight);
                 n.fogColor = c.color("FOGCOLOR", n.fogColor);
-                c.unsupportedIfGiven("BACKDROP", "backdrop pictures");
-                c.unsupportedIfGiven("REFLMAP", "reflection maps");
+                if (c.has("BACKDROP")) n.backdrop = loadPicture(b, c, "BACKDROP", err::kPictureOpen);
+                // Read at once, as the original did (so BRUSHPATH must come first).
+                if (c.has("REFLMAP")) n.reflectionMap = loadPicture(b, c, "REFLMAP", err::kPictureOpen);
                 w = n;
                 return {};
             });
@@ -446,12 +483,72 @@ struct CommandTable {
         add("TRANSLUC", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transluc, false); });
         add("REFRINDEX", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refrindex, true); });
         add("FOGLEN", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::foglen, false); });
-        notYet("IMTEXTURE",
-               "NAME/A,POS,ALIGN,SIZE,P1,P2,P3,P4,P5,P6,P7,P8,P9,P10,P11,P12,P13,P14,P15,P16,ACTOR",
-               "Imagine textures");
+        add("IMTEXTURE",
+            "NAME/A,POS,ALIGN,SIZE,P1,P2,P3,P4,P5,P6,P7,P8,P9,P10,P11,P12,P13,P14,P15,P16,ACTOR",
+            [](B& b, const C& c) -> Reply {
+                std::string name = c.text("NAME");
+                auto kind = texture::kindFromFileName(name);
+                if (!kind) {
+                    std::string known;
+                    for (std::string_view k : texture::knownTextureNames())
+                        known += (known.empty() ? "" : ", ") + std::string(k);
+                    fail("unknown Imagine texture " + quote(name) + "; the built-in textures are " +
+                             known + " (third-party .itx modules are m68k code and cannot be run)",
+                         err::kTextureOpen, c.item("NAME"));
+                }
+                notAnActorYet(c);
+                Texture t;
+                t.kind = *kind;
+                // Omitted axes take the modules' own defaults: origin, no rotation, size 32.
+                glm::vec3 pos = c.vector("POS", glm::vec3(0.0f));
+                glm::vec3 align = c.vector("ALIGN", glm::vec3(0.0f));
+                glm::vec3 size = axisSize(c, "SIZE", glm::vec3(32.0f));
+                t.axes = texture::axesFromAlign(pos, align, size);
+                std::array<std::optional<float>, texture::kParameterSlots> given;
+                unsigned used = texture::parameterCount(*kind);
+                for (int k = 0; k < texture::kParameterSlots; ++k) {
+                    std::string p = "P" + std::to_string(k + 1);
+                    if (!c.has(p)) continue;
+                    given[k] = c.real(p, 0.0f);
+                    if (static_cast<unsigned>(k) >= used)
+                        c.warn(p + " is not a parameter of the " +
+                                   std::string(texture::textureName(*kind)) + " texture (it has " +
+                                   std::to_string(used) + "); ignored",
+                               0);
+                }
+                t.parameters = texture::parametersWithDefaults(*kind, given);
+                currentSurface(b).textures.push_back(t);
+                return {};
+            });
         notYet("HYPERTEXTURE", "TYPE/A,POS,ALIGN,SIZE,P1,P2,P3,ACTOR", "hypertextures");
-        notYet("BRUSH", "NAME/A,TYPE/A,WRAP/A,POS/A,ALIGN/A,SIZE/A,REPEAT/S,MIRROR/S,SOFT/S,ACTOR",
-               "brushes");
+        add("BRUSH", "NAME/A,TYPE/A,WRAP/A,POS/A,ALIGN/A,SIZE/A,REPEAT/S,MIRROR/S,SOFT/S,ACTOR",
+            [](B& b, const C& c) -> Reply {
+                currentSurface(b);
+                Brush brush;
+                auto type = texture::brushTypeFromName(c.text("TYPE"));
+                if (!type)
+                    fail("unknown brush type " + quote(c.text("TYPE")) +
+                             " (COLOR, REFLECT, FILTER, ALTITUDE or SPECULAR)",
+                         err::kBrushType, c.item("TYPE"));
+                auto wrap = texture::brushWrapFromName(c.text("WRAP"));
+                if (!wrap)
+                    fail("unknown brush wrapping " + quote(c.text("WRAP")) +
+                             " (FLAT, WRAPX, WRAPY or WRAPXY)",
+                         err::kBrushWrap, c.item("WRAP"));
+                notAnActorYet(c);
+                brush.mapping.type = *type;
+                brush.mapping.wrap = *wrap;
+                brush.mapping.axes = texture::axesFromAlign(c.vector("POS", {}), c.vector("ALIGN", {}),
+                                                            axisSize(c, "SIZE", {}));
+                brush.mapping.repeat = c.flag("REPEAT");
+                brush.mapping.mirror = c.flag("MIRROR");
+                brush.mapping.soft = c.flag("SOFT");
+                if (brush.mapping.mirror && !brush.mapping.repeat)
+                    c.warn("MIRROR only matters with REPEAT", 0);
+                brush.picture = loadPicture(b, c, "NAME", err::kBrushOpen);
+                currentSurface(b).brushes.push_back(brush);
+                return {};
+            });
 
         add("SPHERE", "SURF/A,POS/A,RADIUS/A,ACTOR,FUZZY,INVERTED/S", [](B& b, const C& c) -> Reply {
             Sphere s;
@@ -537,7 +634,10 @@ struct CommandTable {
     }
 };
 
-SceneBuilder::SceneBuilder(DiagnosticEngine& diags) : diags_(diags) { resetAll(); }
+SceneBuilder::SceneBuilder(DiagnosticEngine& diags, BuilderOptions options)
+    : diags_(diags), options_(std::move(options)) {
+    resetAll();
+}
 
 std::vector<std::string> SceneBuilder::commandNames() {
     std::vector<std::string> names;
@@ -635,6 +735,11 @@ Reply SceneBuilder::send(const Command& command) {
         e.message = std::string(handler->name) + ": " + e.message;
         return failed(e);
     }
+}
+
+void SceneBuilder::noteDependency(const std::string& path) {
+    auto& deps = program_.dependencies;
+    if (std::find(deps.begin(), deps.end(), path) == deps.end()) deps.push_back(path);
 }
 
 Program SceneBuilder::finish() { return std::move(program_); }

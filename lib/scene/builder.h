@@ -14,9 +14,14 @@
 
 namespace rs::scene {
 
+struct BuilderOptions {
+    // Files the script names are looked for relative to this directory too (search.h).
+    std::string scriptDirectory = ".";
+};
+
 class SceneBuilder : public CommandHost {
   public:
-    explicit SceneBuilder(DiagnosticEngine& diags);
+    explicit SceneBuilder(DiagnosticEngine& diags, BuilderOptions options = {});
 
     Reply send(const Command& command) override;
 
@@ -33,9 +38,12 @@ class SceneBuilder : public CommandHost {
 
     void resetAll();
     uint32_t snapshot();
+    void noteDependency(const std::string& path);
 
     DiagnosticEngine& diags_;
+    BuilderOptions options_;
     Program program_;
+    std::map<std::string, uint32_t> picturesByPath_; // pictures already read
 
     Scene scene_;
     bool sceneChanged_ = true;

@@ -5,14 +5,39 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "texture/brush.h"
+#include "texture/texture.h"
+
 namespace rs::scene {
 
 using Color = glm::vec3;
+
+// An Imagine texture on a surface (IMTEXTURE), with its parameters already completed by the
+// texture's defaults.
+struct Texture {
+    texture::Kind kind = texture::Kind::Checker;
+    texture::Parameters parameters{};
+    texture::TextureAxes axes;
+};
+
+// An image map on a surface (BRUSH); `picture` indexes Program::pictures.
+struct Brush {
+    uint32_t picture = 0;
+    texture::Brush mapping;
+};
+
+// A picture rsc read (brush, backdrop, reflection map), embedded once per file.
+struct Picture {
+    std::string path; // where it was found
+    uint32_t width = 0, height = 0, channels = 3;
+    std::vector<uint8_t> pixels; // rows top to bottom, straight alpha
+};
 
 struct Surface {
     std::string name;
@@ -29,6 +54,9 @@ struct Surface {
     float refrindex = 1.0f;
     float foglen = 0.0f;
     bool bright = false;
+    // Applied at every hit: the brushes in definition order, then the textures.
+    std::vector<Brush> brushes;
+    std::vector<Texture> textures;
 };
 
 struct Sphere {
@@ -102,6 +130,8 @@ struct World {
     float fogLength = 0.0f;
     float fogHeight = 0.0f;
     Color fogColor{1.0f};
+    std::optional<uint32_t> backdrop;      // a picture, scaled to the resolution
+    std::optional<uint32_t> reflectionMap; // a latitude-longitude picture
 };
 
 struct Antialias {
@@ -142,6 +172,9 @@ struct Program {
     std::string source;
     std::vector<Scene> scenes;
     std::vector<Job> jobs;
+    std::vector<Picture> pictures;
+    // Every file the compile read besides the script itself, in the order first read.
+    std::vector<std::string> dependencies;
 };
 
 } // namespace rs::scene

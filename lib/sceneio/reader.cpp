@@ -100,6 +100,46 @@ using detail::checkGroup;
 
 } // namespace
 
+bool checkAxes(const fb::Axes* a) {
+    if (!a || !finite(a->position()) || !finite(a->x()) || !finite(a->y()) || !finite(a->z()) ||
+        !finite(a->size()))
+        return false;
+    const fb::Vec3& s = *a->size();
+    return s.x() != 0 && s.y() != 0 && s.z() != 0;
+}
+
+void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, const std::string& where) {
+    bool ok = finite(sf.ambient()) && finite(sf.diffuse()) && finite(sf.specular()) &&
+              finite(sf.difftrans()) && finite(sf.spectrans()) && finite(sf.reflect()) &&
+              finite(sf.transpar()) && finite(sf.refexp()) && finite(sf.transexp()) &&
+              finite(sf.transluc()) && finite(sf.refrindex()) && finite(sf.foglen()) &&
+              sf.refrindex() > 0;
+    check(ok, where + " has a value that is not finite");
+    if (sf.textures())
+        for (const fb::Texture* t : *sf.textures()) {
+            bool params = t->parameters() && t->parameters()->size() == 16;
+            if (params)
+                for (float p : *t->parameters()) params = params && finite(p);
+            check(static_cast<int>(t->kind()) <= static_cast<int>(fb::TextureKind::MAX) && params &&
+                      checkAxes(t->axes()),
+                  where + " has a bad texture");
+        }
+    if (sf.brushes())
+        for (const fb::Brush* b : *sf.brushes())
+            check(b->picture() < pictures &&
+                      static_cast<int>(b->type()) <= static_cast<int>(fb::BrushType::MAX) &&
+                      static_cast<int>(b->wrap()) <= static_cast<int>(fb::BrushWrap::MAX) &&
+                      checkAxes(b->axes()),
+                  where + " has a bad brush");
+}
+
+void checkPicture(Checker& check, const fb::Picture& p, const std::string& where) {
+    uint64_t expected = uint64_t{p.width()} * p.height() * p.channels();
+    check(p.width() >= 1 && p.height() >= 1 && uint64_t{p.width()} * p.height() <= (uint64_t{1} << 28) &&
+              p.channels() >= 1 && p.channels() <= 4 && p.pixels() && p.pixels()->size() == expected,
+          where + " has a size that does not match its pixels");
+}
+
 Expected<void> validate(const fb::SceneFile& file) {
     Checker check;
     if (file.format_version() != kFormatVersion) {
@@ -108,20 +148,20 @@ Expected<void> validate(const fb::SceneFile& file) {
                          " (recompile the script with this rsc)");
     }
     size_t sceneCount = sizeOf(file.scenes());
+    size_t pictureCount = sizeOf(file.pictures());
+    if (file.pictures())
+        for (size_t i = 0; i < pictureCount; ++i)
+            checkPicture(check, *file.pictures()->Get(static_cast<flatbuffers::uoffset_t>(i)),
+                         "picture " + std::to_string(i));
     if (file.scenes())
         for (size_t si = 0; si < sceneCount && check.problem.empty(); ++si) {
             const fb::Scene& s = *file.scenes()->Get(static_cast<flatbuffers::uoffset_t>(si));
             std::string where = "scene " + std::to_string(si);
             size_t surfaces = sizeOf(s.surfaces());
             if (s.surfaces())
-                for (const fb::Surface* sf : *s.surfaces()) {
-                    bool ok = finite(sf->ambient()) && finite(sf->diffuse()) && finite(sf->specular()) &&
-                              finite(sf->difftrans()) && finite(sf->spectrans()) && finite(sf->reflect()) &&
-                              finite(sf->transpar()) && finite(sf->refexp()) && finite(sf->transexp()) &&
-                              finite(sf->transluc()) && finite(sf->refrindex()) && finite(sf->foglen()) &&
-                              sf->refrindex() > 0;
-                    check(ok, where + " has a surface with a value that is not finite");
-                }
+                for (size_t i = 0; i < surfaces; ++i)
+                    checkSurface(check, *s.surfaces()->Get(static_cast<flatbuffers::uoffset_t>(i)), pictureCount,
+                                 where + " surface " + std::to_string(i));
             if (s.lights())
                 for (const fb::Light* l : *s.lights()) {
                     bool ok = finite(l->position()) && finite(l->color()) && finite(l->lookpoint()) &&
@@ -167,6 +207,9 @@ Expected<void> validate(const fb::SceneFile& file) {
             check(finite(w.background()) && finite(w.ambient()) && finite(w.fog_color()) &&
                       finite(w.fog_length()) && w.fog_length() >= 0 && finite(w.fog_height()),
                   where + " has a bad world setting");
+            auto pictureOrNone = [&](int32_t p) { return p == -1 || (p >= 0 && size_t(p) < pictureCount); };
+            check(pictureOrNone(w.backdrop()) && pictureOrNone(w.reflection_map()),
+                  where + " names a backdrop or reflection map that is not in the file");
             const fb::Antialias& a = *j.antialias();
             check(a.samples() >= 1 && a.samples() <= 8 && finite(a.filter_width()) && a.filter_width() > 0 &&
                       finite(a.contrast()),

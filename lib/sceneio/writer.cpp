@@ -9,19 +9,46 @@ namespace rs::sceneio {
 
 namespace {
 
+// The file's enums are the texture library's, value for value.
+static_assert(static_cast<int>(fb::TextureKind::Hurricane) == static_cast<int>(texture::Kind::Hurricane));
+static_assert(static_cast<int>(fb::TextureKind::Bump) == static_cast<int>(texture::Kind::Bump));
+static_assert(static_cast<int>(fb::BrushType::Specular) == static_cast<int>(texture::BrushType::Specular));
+static_assert(static_cast<int>(fb::BrushType::Filter) == static_cast<int>(texture::BrushType::Filter));
+static_assert(static_cast<int>(fb::BrushWrap::WrapXY) == static_cast<int>(texture::BrushWrap::WrapXY));
+static_assert(static_cast<int>(fb::BrushWrap::WrapX) == static_cast<int>(texture::BrushWrap::WrapX));
+
 using detail::toFb;
 using detail::writeGroup;
+
+flatbuffers::Offset<fb::Axes> writeAxes(flatbuffers::FlatBufferBuilder& fbb,
+                                        const texture::TextureAxes& a) {
+    fb::Vec3 pos = toFb(a.pos), x = toFb(a.x), y = toFb(a.y), z = toFb(a.z), size = toFb(a.size);
+    return fb::CreateAxes(fbb, &pos, &x, &y, &z, &size);
+}
 
 flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb, const scene::Scene& s) {
     std::vector<flatbuffers::Offset<fb::Surface>> surfaces;
     for (const scene::Surface& sf : s.surfaces) {
+        std::vector<flatbuffers::Offset<fb::Brush>> brushes;
+        for (const scene::Brush& b : sf.brushes) {
+            const texture::Brush& m = b.mapping;
+            brushes.push_back(fb::CreateBrush(fbb, b.picture, static_cast<fb::BrushType>(m.type),
+                                              static_cast<fb::BrushWrap>(m.wrap), m.repeat, m.mirror,
+                                              m.soft, writeAxes(fbb, m.axes)));
+        }
+        std::vector<flatbuffers::Offset<fb::Texture>> textures;
+        for (const scene::Texture& t : sf.textures)
+            textures.push_back(fb::CreateTexture(fbb, static_cast<fb::TextureKind>(t.kind),
+                                                 fbb.CreateVector(t.parameters.data(), t.parameters.size()),
+                                                 writeAxes(fbb, t.axes)));
         fb::Vec3 ambient = toFb(sf.ambient), diffuse = toFb(sf.diffuse), specular = toFb(sf.specular),
                  difftrans = toFb(sf.difftrans), spectrans = toFb(sf.spectrans),
                  reflect = toFb(sf.reflect), transpar = toFb(sf.transpar);
         surfaces.push_back(fb::CreateSurface(fbb, fbb.CreateString(sf.name), &ambient, &diffuse,
                                              &specular, &difftrans, &spectrans, &reflect, &transpar,
                                              sf.refexp, sf.transexp, sf.transluc, sf.refrindex,
-                                             sf.foglen, sf.bright));
+                                             sf.foglen, sf.bright, fbb.CreateVector(brushes),
+                                             fbb.CreateVector(textures)));
     }
     std::vector<flatbuffers::Offset<fb::Light>> lights;
     for (const scene::Light& l : s.lights) {
@@ -57,8 +84,10 @@ flatbuffers::Offset<fb::Job> writeJob(flatbuffers::FlatBufferBuilder& fbb, const
                                    j.camera.focalDistance, j.camera.aperture);
     fb::Vec3 back = toFb(j.world.background), ambient = toFb(j.world.ambient),
              fog = toFb(j.world.fogColor);
+    auto picture = [](const std::optional<uint32_t>& p) { return p ? static_cast<int32_t>(*p) : -1; };
     auto world = fb::CreateWorld(fbb, &back, &ambient, j.world.randomJitter, j.world.fogLength,
-                                 j.world.fogHeight, &fog);
+                                 j.world.fogHeight, &fog, picture(j.world.backdrop),
+                                 picture(j.world.reflectionMap));
     fb::Vec3 contrast = toFb(j.antialias.contrast);
     auto antialias = fb::CreateAntialias(fbb, j.antialias.samples, j.antialias.filterWidth, &contrast);
     std::vector<flatbuffers::Offset<fb::Output>> outputs;
@@ -77,9 +106,13 @@ std::vector<uint8_t> writeSceneFile(const scene::Program& program, const std::st
     for (const scene::Scene& s : program.scenes) scenes.push_back(writeScene(fbb, s));
     std::vector<flatbuffers::Offset<fb::Job>> jobs;
     for (const scene::Job& j : program.jobs) jobs.push_back(writeJob(fbb, j));
+    std::vector<flatbuffers::Offset<fb::Picture>> pictures;
+    for (const scene::Picture& p : program.pictures)
+        pictures.push_back(fb::CreatePicture(fbb, fbb.CreateString(p.path), p.width, p.height,
+                                             p.channels, fbb.CreateVector(p.pixels)));
     auto root = fb::CreateSceneFile(fbb, kFormatVersion, fbb.CreateString(generator),
                                     fbb.CreateString(program.source), fbb.CreateVector(scenes),
-                                    fbb.CreateVector(jobs));
+                                    fbb.CreateVector(jobs), fbb.CreateVector(pictures));
     fb::FinishSceneFileBuffer(fbb, root);
     return std::vector<uint8_t>(fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize());
 }

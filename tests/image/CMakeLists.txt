@@ -5,6 +5,9 @@ rs_add_test(image_test
     ilbm_netpbm_test.cpp
     ilbm_test.cpp
     lsan_suppressions.cpp
-    malformed_test.cpp
     netpbm_oracle.cpp
   LIBS rs_image)
+# Malformed pictures run under the sanitizers too.
+rs_add_test(image_malformed_test
+  SOURCES malformed_test.cpp netpbm_oracle.cpp lsan_suppressions.cpp
+  LIBS rs_image SANITIZE)

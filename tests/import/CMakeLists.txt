@@ -1,7 +1,7 @@
 rs_add_test(import_test
   SOURCES detect_test.cpp nff_test.cpp tddd_test.cpp tddd_writer.cpp threeds_test.cpp
   LIBS rs_import)
-rs_add_test(import_mutation_test SOURCES mutation_test.cpp tddd_writer.cpp LIBS rs_import)
+rs_add_test(import_mutation_test SOURCES mutation_test.cpp tddd_writer.cpp LIBS rs_import SANITIZE)
 
 # lib3ds (Debian lib3ds-dev) is the independent reader the 3DS test compares against; without it
 # that test skips with a message.
