@@ -12,6 +12,7 @@
 
 #include "base/error_codes.h"
 #include "image/image.h"
+#include "import/import.h"
 #include "scene/search.h"
 #include "script/readargs.h"
 
@@ -181,6 +182,147 @@ struct CommandTable {
         b.picturesByPath_[key] = index;
         b.noteDependency(*path);
         return index;
+    }
+
+    // A picture named inside an object file, on the brush path.
+    static std::optional<uint32_t> objectPicture(B& b, const C& c, const std::string& name) {
+        auto path = findFile(name, b.options_.scriptDirectory, b.brushPath_);
+        if (!path) return std::nullopt;
+        std::error_code ec;
+        std::string key = std::filesystem::weakly_canonical(*path, ec).string();
+        if (ec) key = *path;
+        if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
+        auto image = readImage(*path);
+        if (!image) fail(image.error().message, err::kPictureRead, c.item("NAME"));
+        b.program_.pictures.push_back({*path, image->width, image->height, image->channels, std::move(image->pixels)});
+        uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
+        b.picturesByPath_[key] = index;
+        b.noteDependency(*path);
+        return index;
+    }
+
+    // The surface an imported surface becomes: its attributes, its textures (built in, by
+    // name) and its brushes (read from the brush path).
+    static Surface importedSurface(B& b, const C& c, const std::string& object, const import::Surface& in) {
+        Surface s;
+        s.name = object + ":" + in.name;
+        const import::SurfaceAttributes& a = in.attributes;
+        s.ambient = a.ambient, s.diffuse = a.diffuse, s.specular = a.specular;
+        s.difftrans = a.difftrans, s.spectrans = a.spectrans, s.reflect = a.reflect;
+        s.transpar = a.transpar, s.refexp = a.refexp, s.transexp = a.transexp;
+        s.transluc = a.transluc, s.refrindex = a.refrindex, s.foglen = a.foglen, s.bright = a.bright;
+        for (const import::BrushRef& br : in.brushes) {
+            if (br.type == import::BrushType::Reflection) {
+                c.warn("'" + in.name + "' has an Imagine reflection brush (" + br.file +
+                           "), which RayStorm never rendered; skipped",
+                       0);
+                continue;
+            }
+            auto picture = objectPicture(b, c, br.file);
+            if (!picture)
+                fail("brush " + quote(br.file) + " of " + quote(in.name) + " not found on the brush path",
+                     err::kBrushOpen, c.item("NAME"));
+            Brush brush;
+            brush.picture = *picture;
+            brush.mapping.type = static_cast<texture::BrushType>(br.type);
+            brush.mapping.wrap = static_cast<texture::BrushWrap>(br.wrap);
+            brush.mapping.repeat = br.repeat, brush.mapping.mirror = br.mirror;
+            brush.mapping.axes = {br.pos, br.xAxis, br.yAxis, br.zAxis, br.size};
+            s.brushes.push_back(brush);
+        }
+        for (const import::TextureRef& t : in.textures) {
+            auto kind = texture::kindFromFileName(t.file);
+            if (!kind)
+                fail("texture " + quote(t.file) + " of " + quote(in.name) +
+                         " is not one of the built-in Imagine textures",
+                     err::kTextureOpen, c.item("NAME"));
+            Texture tex;
+            tex.kind = *kind;
+            std::copy(t.params.begin(), t.params.end(), tex.parameters.begin());
+            tex.axes = {t.pos, t.xAxis, t.yAxis, t.zAxis, t.size};
+            if (tex.axes.size.x == 0 || tex.axes.size.y == 0 || tex.axes.size.z == 0)
+                fail("texture " + quote(t.file) + " of " + quote(in.name) + " has a zero axis length",
+                     err::kObjectRead, c.item("NAME"));
+            s.textures.push_back(tex);
+        }
+        return s;
+    }
+
+    static void loadObject(B& b, const C& c) {
+        std::string name = c.text("NAME");
+        notAnActorYet(c);
+        import::Placement placement;
+        placement.pos = glm::dvec3(c.vector("POS", glm::vec3(0.0f)));
+        placement.alignDegrees = glm::dvec3(c.vector("ALIGN", glm::vec3(0.0f)));
+        placement.scale = glm::dvec3(axisSize(c, "SCALE", glm::vec3(1.0f)));
+        std::optional<uint32_t> replacement;
+        if (c.has("SURFACE")) replacement = surfaceIndex(b, c, "SURFACE");
+
+        auto path = findFile(name, b.options_.scriptDirectory, b.objectPath_);
+        if (!path) {
+            std::string tried;
+            for (const std::string& p : searchCandidates(name, b.options_.scriptDirectory, b.objectPath_))
+                tried += (tried.empty() ? "" : ", ") + p;
+            fail("cannot find object " + quote(name) + " (looked for " + tried + ")", err::kObjectOpen,
+                 c.item("NAME"));
+        }
+        auto object = import::importObjectFile(*path, placement);
+        if (!object) fail(object.error().message, object.error().code ? object.error().code : err::kObjectRead, c.item("NAME"));
+        b.noteDependency(*path);
+        for (const std::string& w : object->warnings) c.warn(w, 0);
+
+        std::string stem = std::filesystem::path(name).stem().string();
+        std::vector<uint32_t> surfaceOf;
+        for (const import::Surface& in : object->surfaces) {
+            if (replacement) {
+                surfaceOf.push_back(*replacement);
+                continue;
+            }
+            b.scene_.surfaces.push_back(importedSurface(b, c, stem, in));
+            surfaceOf.push_back(static_cast<uint32_t>(b.scene_.surfaces.size() - 1));
+        }
+        auto surface = [&](uint32_t i) {
+            if (i >= surfaceOf.size()) fail("object names a surface it does not define", err::kObjectRead, c.item("NAME"));
+            return surfaceOf[i];
+        };
+
+        Group& g = b.scene_.group;
+        uint64_t dropped = 0;
+        for (const import::Mesh& m : object->meshes) {
+            uint32_t base = static_cast<uint32_t>(g.vertices.size());
+            g.vertices.insert(g.vertices.end(), m.vertices.begin(), m.vertices.end());
+            if (m.normals.size() == m.vertices.size())
+                g.normals.insert(g.normals.end(), m.normals.begin(), m.normals.end());
+            else
+                g.normals.resize(g.vertices.size(), glm::vec3(0.0f));
+            for (const import::Triangle& t : m.triangles) {
+                Triangle tri;
+                tri.v = {base + t.v[0], base + t.v[1], base + t.v[2]};
+                tri.surface = surface(t.surface);
+                tri.smooth = t.smooth && m.normals.size() == m.vertices.size();
+                g.triangles.push_back(tri);
+            }
+            dropped += m.degenerateDropped;
+        }
+        if (dropped > 0)
+            c.warn(std::to_string(dropped) + " degenerate triangle" + (dropped == 1 ? "" : "s") + " of " +
+                       quote(name) + " dropped (points repeated or on one line)",
+                   err::kTriangle);
+        for (const import::Sphere& sp : object->spheres) g.spheres.push_back({sp.center, sp.radius, surface(sp.surface)});
+        for (const import::Plane& p : object->planes) b.scene_.planes.push_back({p.point, p.normal, surface(p.surface)});
+        // An NFF scene's lights come with it. NFF gives them all the same brightness; as the
+        // SPD's own notes suggest, each gets 1/sqrt(number of lights) so the sum stays sane.
+        if (!object->lights.empty()) {
+            float scale = 1.0f / std::sqrt(static_cast<float>(object->lights.size()));
+            for (const import::Light& l : object->lights) {
+                Light light;
+                light.position = l.position;
+                light.color = l.color * scale;
+                light.shadow = true;
+                b.scene_.lights.push_back(light);
+            }
+        }
+        b.sceneChanged_ = true;
     }
 
     static glm::vec3 axisSize(const C& c, std::string_view arg, glm::vec3 fallback) {
@@ -620,7 +762,10 @@ struct CommandTable {
                "SURF/A,POINTS/M/A,POS,SIZE,ALIGN,ACTOR,ACCURATE/S,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
                "surfaces of revolution");
         notYet("CSG", "OPERATOR,INVERTED/S", "constructive solid geometry");
-        notYet("LOADOBJ", "NAME/A,POS,ALIGN,SCALE,ACTOR,SURFACE", "object files");
+        add("LOADOBJ", "NAME/A,POS,ALIGN,SCALE,ACTOR,SURFACE", [](B& b, const C& c) -> Reply {
+            loadObject(b, c);
+            return {};
+        });
         notYet("NEWACTOR", "NAME/A,POS,ALIGN,SIZE", "actors");
         notYet("POSITION", "FROM/A,TO/A,POS/A,TYPE", "actors");
         notYet("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE", "actors");
