@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         rs::PrintingHost printer([](const rs::Command& c) { std::cout << c.text << '\n'; });
-        bool ok = rs::runScript(**file, printer, diags, options);
+        bool ok = rs::runScript(**file, printer, diags, sources, options);
         std::cout.flush();
         return ok ? 0 : 1;
     }

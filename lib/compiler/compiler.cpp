@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "rexx/rexx.h"
 #include "scene/builder.h"
 #include "sceneio/scene_file.h"
 #include "base/error_codes.h"
@@ -11,35 +12,36 @@ namespace rs {
 
 Dialect chooseDialect(std::string_view text, Dialect requested) {
     if (requested != Dialect::Auto) return requested;
-    size_t first = text.find_first_not_of(" \t\r\n\f\v");
-    if (first != std::string_view::npos && text.substr(first, 2) == "/*") return Dialect::Rexx;
-    return Dialect::Plain;
+    return rexx::looksLikeRexx(text) ? Dialect::Rexx : Dialect::Plain;
 }
 
 bool runScript(const SourceFile& file, CommandHost& host, DiagnosticEngine& diags,
-               const CompileOptions& options) {
-    if (chooseDialect(file.text(), options.dialect) == Dialect::Rexx) {
-        diags.error(SourceLocation{&file, 1, 1, 2},
-                    "this script is REXX (it starts with /*); the REXX front end is not supported "
-                    "yet (use --dialect plain for a plain command script that starts with a comment)");
-        return false;
-    }
-    return runPlain(file, host, diags);
+               SourceManager& sources, const CompileOptions& options,
+               std::vector<std::string>* filesRead) {
+    if (chooseDialect(file.text(), options.dialect) == Dialect::Rexx)
+        return rexx::run(file, host, diags);
+    return runPlain(file, host, diags, sources, filesRead);
 }
 
-std::optional<scene::Program> compileScript(const SourceFile& file, DiagnosticEngine& diags,
-                                            const CompileOptions& options) {
+namespace {
+
+std::optional<scene::Program> compileScript(const SourceFile& file, SourceManager& sources,
+                                            DiagnosticEngine& diags, const CompileOptions& options) {
     scene::BuilderOptions builderOptions;
     std::filesystem::path dir = std::filesystem::path(file.path()).parent_path();
     builderOptions.scriptDirectory = dir.empty() ? "." : dir.string();
     scene::SceneBuilder builder(diags, builderOptions);
     size_t errors = diags.errorCount();
-    bool ok = runScript(file, builder, diags, options);
+    std::vector<std::string> included;
+    bool ok = runScript(file, builder, diags, sources, options, &included);
     scene::Program program = builder.finish();
     if (!ok || diags.errorCount() != errors) return std::nullopt;
     program.source = file.path();
+    program.dependencies.insert(program.dependencies.begin(), included.begin(), included.end());
     return program;
 }
+
+} // namespace
 
 std::optional<scene::Program> compileFile(SourceManager& sources, const std::string& path,
                                           DiagnosticEngine& diags, const CompileOptions& options) {
@@ -48,13 +50,13 @@ std::optional<scene::Program> compileFile(SourceManager& sources, const std::str
         diags.error({}, file.error().message, err::kFileOpen);
         return std::nullopt;
     }
-    return compileScript(**file, diags, options);
+    return compileScript(**file, sources, diags, options);
 }
 
 std::optional<scene::Program> compileText(SourceManager& sources, const std::string& name,
                                           std::string text, DiagnosticEngine& diags,
                                           const CompileOptions& options) {
-    return compileScript(*sources.add(name, std::move(text)), diags, options);
+    return compileScript(*sources.add(name, std::move(text)), sources, diags, options);
 }
 
 std::vector<uint8_t> serialize(const scene::Program& program) {

@@ -24,9 +24,11 @@ struct CompileOptions {
 // REXX rule), plain commands otherwise, unless the options say.
 Dialect chooseDialect(std::string_view text, Dialect requested);
 
-// Runs the script's front end, sending each command to `host`. False on any error.
+// Runs the script's front end, sending each command to `host`; files it includes are read
+// through `sources` and listed in `filesRead`. False on any error.
 bool runScript(const SourceFile& file, CommandHost& host, DiagnosticEngine& diags,
-               const CompileOptions& options);
+               SourceManager& sources, const CompileOptions& options,
+               std::vector<std::string>* filesRead = nullptr);
 
 // Compiles a script file into the scene model; nothing on error (diagnostics say why).
 std::optional<scene::Program> compileFile(SourceManager& sources, const std::string& path,

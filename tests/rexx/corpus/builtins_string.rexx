@@ -1,0 +1,20 @@
+/* String built-in functions */
+say left('abc', 5) || '|' left('abcdef', 3) left('ab', 4, '*') right('abc', 5, '.') right(7, 4, 0) right('abcdef', 2)
+say center('ab', 6, '-') centre('abc', 2) center('abcde', 8) '|'
+say substr('abcdef', 2, 3) substr('abc', 2) substr('abc', 5, 2, '.') '|' substr('abc', 3, 4, 'x')
+say length('hello') length('') reverse('abc') copies('ab', 3) copies('x', 0) '|'
+say pos('b', 'abcb') pos('b', 'abcb', 3) pos('z', 'abc') pos('', 'abc') lastpos('b', 'abcb') lastpos('b', 'abcb', 3)
+say strip('  a b  ') '|' strip('  a  ', 'L') '|' strip('  a  ', 't') '|' strip('xxaxx', , 'x')
+say space(' a  b   c ') '|' space('a b c', 2) '|' space('a b', 0) '|' space('a b c', 1, '-')
+say word('a bb ccc', 2) words('a bb ccc') words('') wordindex('a bb ccc', 3) wordlength('a bb ccc', 3) wordpos('bb ccc', 'a bb ccc') wordpos('x', 'a b')
+say subword('a b c d', 2, 2) '|' subword('a  b  c', 2) '|' delword('a b c d', 2, 2) '|' delword('a b c', 2)
+say delstr('abcdef', 2, 3) delstr('abc', 5) insert('XY', 'abc', 1) insert('X', 'abc', 5, 3, '-') overlay('XY', 'abcdef', 2) overlay('X', 'ab', 4)
+say translate('abc') translate('abc', 'xy', 'ab') translate('abc', '', 'b', '*') verify('abc', 'ab') verify('abc', 'abc') verify('abc', 'b', 'M')
+say compare('abc', 'abc') compare('abc', 'abd') compare('ab ', 'ab') compare('ab', 'abx', 'x') abbrev('PRINT', 'PRI') abbrev('PRINT', 'PRX') abbrev('PRINT', 'P', 2)
+say changestr('a', 'banana', 'o') countstr('an', 'banana') xrange('a', 'e')
+say c2x('AB') x2c('4142') c2d('A') c2d('FF'x) c2d('FF'x, 1) c2d('FF80'x, 2) d2c(65) d2x(255) d2x(-1, 4) d2x(255, 1)
+say x2d('FF') x2d('FF', 2) x2d('7F', 2) x2d('F', 1) x2d('0F', 3) b2x('1111') x2b('A') b2x('1 0000')
+say c2x(bitand('73'x, '27'x)) c2x(bitor('15'x, '24'x)) c2x(bitxor('12'x, '22'x)) c2x(bitand('FF00'x, 'F0'x, 'F'x)) c2x(bitor('01'x, '1020'x))
+say datatype(12) datatype('abc') datatype('12', 'W') datatype('1.5', 'W') datatype('abc', 'U') datatype('ABC', 'U') datatype('aB', 'M') datatype('FF', 'X') datatype('102', 'B') datatype(' 1 ', 'N') datatype('a_1', 'S')
+say errortext(14) '/' errortext(40)
+say d2x(0) x2d('') c2x('') c2x(d2c(0))
