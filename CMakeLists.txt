@@ -12,6 +12,7 @@ endif()
 option(RS_NATIVE "Optimise for this machine's CPU (-march=native); results may differ from the portable build" OFF)
 option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RS_TESTS "Build the tests" ON)
+option(RS_BENCH "Build the octree benchmark (needs Embree; tools/bench)" OFF)
 
 include(cmake/Dependencies.cmake)
 
@@ -37,6 +38,9 @@ add_subdirectory(schema)
 add_subdirectory(lib)
 add_subdirectory(rsc)
 add_subdirectory(rsrun)
+if(RS_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(RS_TESTS)
   enable_testing()

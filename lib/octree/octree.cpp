@@ -1,70 +1,259 @@
 #include "octree/octree.h"
 
 #include <algorithm>
-
+#include <cmath>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <memory>
+#include <tbb/parallel_for.h>
 
 namespace rs::octree {
 
-namespace {
-
-bool overlaps(const Box& a, const Box& b) {
-    for (int k = 0; k < 3; ++k)
-        if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+bool triangleTouchesBox(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                        const glm::dvec3& lo, const glm::dvec3& hi) {
+    glm::dvec3 center = (lo + hi) * 0.5, half = (hi - lo) * 0.5;
+    glm::dvec3 v[3] = {glm::dvec3(a) - center, glm::dvec3(b) - center, glm::dvec3(c) - center};
+    // Separating axes: the box's faces, the triangle's plane, and the nine cross products of
+    // a box axis with a triangle edge. Touching (equality) counts as overlap.
+    for (int k = 0; k < 3; ++k) {
+        double mn = std::min({v[0][k], v[1][k], v[2][k]}),
+               mx = std::max({v[0][k], v[1][k], v[2][k]});
+        if (mn > half[k] || mx < -half[k]) return false;
+    }
+    glm::dvec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+    glm::dvec3 n = glm::cross(e[0], e[1]);
+    double d = glm::dot(n, v[0]);
+    double r = half.x * std::abs(n.x) + half.y * std::abs(n.y) + half.z * std::abs(n.z);
+    if (d > r || d < -r) return false;
+    for (const glm::dvec3& edge : e) {
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec3 unit(0.0);
+            unit[k] = 1.0;
+            glm::dvec3 axis = glm::cross(unit, edge);
+            double p0 = glm::dot(axis, v[0]), p1 = glm::dot(axis, v[1]), p2 = glm::dot(axis, v[2]);
+            double radius =
+                half.x * std::abs(axis.x) + half.y * std::abs(axis.y) + half.z * std::abs(axis.z);
+            if (std::min({p0, p1, p2}) > radius || std::max({p0, p1, p2}) < -radius) return false;
+        }
+    }
     return true;
 }
 
-struct Builder {
-    std::span<const Box> boxes;
-    uint32_t maxDepth;
-    Octree& tree;
+namespace {
 
-    // Fills node `index` (already allocated) with the primitives `prims` inside `cell`.
-    void fill(uint32_t index, const Box& cell, std::vector<uint32_t> prims, uint32_t depth) {
-        tree.depth = std::max(tree.depth, depth);
-        if (prims.size() < 2 || depth >= maxDepth) {
-            tree.nodes[index].first = static_cast<uint32_t>(tree.refs.size());
-            tree.nodes[index].count = static_cast<uint32_t>(prims.size());
-            tree.refs.insert(tree.refs.end(), prims.begin(), prims.end());
-            return;
-        }
-        uint32_t first = static_cast<uint32_t>(tree.nodes.size());
-        tree.nodes.resize(tree.nodes.size() + 8);
-        tree.nodes[index].first = first;
-        tree.nodes[index].count = kInner;
-        for (uint32_t child = 0; child < 8; ++child) {
-            Box box = childBox(cell, child);
-            std::vector<uint32_t> inside;
-            for (uint32_t p : prims)
-                if (overlaps(boxes[p], box)) inside.push_back(p);
-            fill(first + child, box, std::move(inside), depth + 1);
+// Cells with more references than this build their children in parallel.
+constexpr size_t kParallelRefs = 4096;
+// Cells with more references than this are split further even when one split alone does not
+// pay, as long as it separates some of them.
+constexpr size_t kAlwaysExplore = 16;
+
+// A cell of the tree under construction.
+struct Node {
+    uint8_t mask = 0; // inner: the children that exist
+    std::array<std::unique_ptr<Node>, 8> children;
+    std::vector<uint32_t> refs; // leaf
+    double cost = 0.0;
+};
+
+std::vector<Box> primitiveBoxes(const Input& input) {
+    std::vector<Box> boxes;
+    boxes.reserve(input.spheres.size() + input.triangles.size());
+    for (const Sphere& s : input.spheres)
+        boxes.push_back({s.center - glm::vec3(s.radius), s.center + glm::vec3(s.radius)});
+    for (const auto& t : input.triangles) {
+        const glm::vec3 &a = input.vertices[t[0]], &b = input.vertices[t[1]],
+                        &c = input.vertices[t[2]];
+        boxes.push_back({glm::min(a, glm::min(b, c)), glm::max(a, glm::max(b, c))});
+    }
+    return boxes;
+}
+
+class Builder {
+  public:
+    Builder(const Input& input, const Options& options, const std::vector<Box>& boxes,
+            double margin)
+        : in_(input), options_(options), margin_(margin), boxes_(boxes) {
+        sizes_.reserve(boxes.size());
+        for (const Box& b : boxes) {
+            glm::vec3 e = b.hi - b.lo;
+            sizes_.push_back(std::max({e.x, e.y, e.z}));
         }
     }
+
+    std::unique_ptr<Node> build(const Box& cell, uint32_t level, std::vector<uint32_t> refs) {
+        auto node = std::make_unique<Node>();
+        const CostModel& c = options_.cost;
+        double n = static_cast<double>(refs.size());
+        double leafCost = c.leaf + n * c.primitive;
+        node->cost = leafCost;
+        // Cells much smaller than every primitive in them only chase the primitives' shared
+        // vertices and edges: the cost model would keep splitting there down to the depth cap.
+        float smallest = INFINITY;
+        for (uint32_t ref : refs) smallest = std::min(smallest, sizes_[ref]);
+        float cellSize = cell.hi.x - cell.lo.x;
+        if (level >= options_.maxDepth || refs.size() <= 1 ||
+            cellSize < options_.cost.smallestCell * smallest) {
+            node->refs = std::move(refs);
+            return node;
+        }
+        std::array<std::vector<uint32_t>, 8> lists;
+        distribute(cell, refs, lists);
+        // Explore below this cell when one split already pays with leaves for children, or
+        // when the cell is big and the split separates something (a split that pays only two
+        // levels down needs that); the costs of what was built then decide, bottom up.
+        double greedy = c.traversal;
+        size_t largest = 0;
+        for (const auto& l : lists)
+            if (!l.empty()) {
+                greedy += 0.25 * (c.leaf + double(l.size()) * c.primitive);
+                largest = std::max(largest, l.size());
+            }
+        bool explore = greedy < leafCost || (refs.size() > kAlwaysExplore && largest < refs.size());
+        if (!explore) {
+            node->refs = std::move(refs);
+            return node;
+        }
+        auto buildChild = [&](uint32_t child) {
+            if (!lists[child].empty())
+                node->children[child] =
+                    build(childBox(cell, child), level + 1, std::move(lists[child]));
+        };
+        if (refs.size() > kParallelRefs)
+            tbb::parallel_for(0u, 8u, buildChild);
+        else
+            for (uint32_t child = 0; child < 8; ++child) buildChild(child);
+        double split = c.traversal;
+        for (const auto& child : node->children)
+            if (child) split += 0.25 * child->cost;
+        if (split < leafCost) {
+            node->cost = split;
+            for (uint32_t child = 0; child < 8; ++child)
+                if (node->children[child]) node->mask |= static_cast<uint8_t>(1u << child);
+        } else {
+            for (auto& child : node->children) child.reset();
+            node->refs = std::move(refs);
+        }
+        return node;
+    }
+
+  private:
+    // Sorts each reference into every child it touches; the lists stay in ascending order.
+    void distribute(const Box& cell, const std::vector<uint32_t>& refs,
+                    std::array<std::vector<uint32_t>, 8>& lists) const {
+        glm::vec3 mid(midpoint(cell.lo.x, cell.hi.x), midpoint(cell.lo.y, cell.hi.y),
+                      midpoint(cell.lo.z, cell.hi.z));
+        std::array<Box, 8> childBoxes;
+        for (uint32_t child = 0; child < 8; ++child) childBoxes[child] = childBox(cell, child);
+        for (uint32_t ref : refs) {
+            const Box& b = boxes_[ref];
+            // Which halves the primitive's box reaches along each axis (bit 0 lower, 1 upper).
+            uint32_t sides[3];
+            for (int a = 0; a < 3; ++a)
+                sides[a] = (b.lo[a] <= mid[a] + margin_ ? 1u : 0u) |
+                           (b.hi[a] >= mid[a] - margin_ ? 2u : 0u);
+            uint32_t candidates = 0;
+            for (uint32_t child = 0; child < 8; ++child) {
+                bool ok = true;
+                for (int a = 0; a < 3; ++a) ok = ok && (sides[a] & (1u << ((child >> a) & 1u)));
+                if (ok) candidates |= 1u << child;
+            }
+            if (kBitCount[candidates] == 1) {
+                for (uint32_t child = 0; child < 8; ++child)
+                    if (candidates & (1u << child)) lists[child].push_back(ref);
+                continue;
+            }
+            for (uint32_t child = 0; child < 8; ++child)
+                if ((candidates & (1u << child)) && touches(ref, childBoxes[child]))
+                    lists[child].push_back(ref);
+        }
+    }
+
+    // Exact overlap with the box widened by the margin.
+    bool touches(uint32_t ref, const Box& box) const {
+        glm::dvec3 lo = glm::dvec3(box.lo) - margin_, hi = glm::dvec3(box.hi) + margin_;
+        if (ref < in_.spheres.size()) {
+            const Sphere& s = in_.spheres[ref];
+            glm::dvec3 c(s.center);
+            glm::dvec3 nearest = glm::clamp(c, lo, hi);
+            double r = double(s.radius) + margin_;
+            glm::dvec3 d = c - nearest;
+            return glm::dot(d, d) <= r * r;
+        }
+        const auto& t = in_.triangles[ref - in_.spheres.size()];
+        return triangleTouchesBox(in_.vertices[t[0]], in_.vertices[t[1]], in_.vertices[t[2]], lo,
+                                  hi);
+    }
+
+    const Input& in_;
+    const Options& options_;
+    double margin_;
+    const std::vector<Box>& boxes_;
+    std::vector<float> sizes_; // the largest extent of each primitive's box
 };
+
+// Lays the tree out depth first: every inner cell's existing children form one block, and a
+// child's own block follows the blocks of the cells before it.
+void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree) {
+    if (!node.mask) {
+        tree.cells[slot] = {static_cast<uint32_t>(tree.refs.size()),
+                            static_cast<uint32_t>(node.refs.size())};
+        tree.refs.insert(tree.refs.end(), node.refs.begin(), node.refs.end());
+        tree.depth = std::max(tree.depth, level);
+        return;
+    }
+    uint32_t block = static_cast<uint32_t>(tree.cells.size());
+    tree.cells.resize(block + kBitCount[node.mask]);
+    tree.cells[slot] = {block, kInner | node.mask};
+    uint32_t k = 0;
+    for (const auto& child : node.children)
+        if (child) layout(*child, block + k++, level + 1, tree);
+}
 
 } // namespace
 
-Octree build(std::span<const Box> boxes, uint32_t maxDepth, uint32_t minObjects) {
+Octree build(const Input& input, const Options& options) {
     Octree tree;
-    tree.maxDepth = std::min(maxDepth, kMaxDepth);
-    if (boxes.size() <= minObjects || boxes.empty()) return tree;
+    tree.maxDepth = std::min(options.maxDepth, kMaxDepth);
+    tree.depthChosen = options.depthChosen;
+    size_t count = input.spheres.size() + input.triangles.size();
+    if (count <= options.minObjects || count == 0) return tree;
     tree.built = true;
-    Box root = boxes[0];
+
+    Options capped = options;
+    capped.maxDepth = tree.maxDepth;
+    std::vector<Box> boxes = primitiveBoxes(input);
+    Box bounds = boxes[0];
     for (const Box& b : boxes) {
-        root.lo = glm::min(root.lo, b.lo);
-        root.hi = glm::max(root.hi, b.hi);
+        bounds.lo = glm::min(bounds.lo, b.lo);
+        bounds.hi = glm::max(bounds.hi, b.hi);
     }
-    for (int k = 0; k < 3; ++k) {
-        if (root.hi[k] - root.lo[k] < 1e-3f) {
-            root.lo[k] -= 1e-3f;
-            root.hi[k] += 1e-3f;
+    // RayStorm widens an extent thinner than 1e-3 by 1e-3 on each side.
+    for (int a = 0; a < 3; ++a) {
+        if (bounds.hi[a] - bounds.lo[a] < 1e-3f) {
+            bounds.lo[a] -= 1e-3f;
+            bounds.hi[a] += 1e-3f;
         }
     }
-    tree.bounds = root;
-    tree.nodes.resize(1);
-    std::vector<uint32_t> all(boxes.size());
-    for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    Builder{boxes, tree.maxDepth, tree}.fill(0, root, std::move(all), 0);
+    // A primitive within this margin of a cell counts as touching it. It covers the rounding
+    // of the ray-triangle test (a few float ulps of the scene's size), so no ray that brute
+    // force finds hitting a triangle can pass only through cells without it.
+    glm::vec3 extent = bounds.hi - bounds.lo;
+    float size = std::max({extent.x, extent.y, extent.z});
+    glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
+    float scale = std::max({size, magnitude.x, magnitude.y, magnitude.z});
+    double margin = std::ldexp(double(scale), -20);
+    // The root is a cube, so every cell is one and each child has a quarter of its parent's
+    // surface area.
+    float side = size + 4.0f * static_cast<float>(margin);
+    tree.bounds.lo = bounds.lo - glm::vec3(2.0f * static_cast<float>(margin));
+    tree.bounds.hi = tree.bounds.lo + glm::vec3(side);
+
+    Builder builder(input, capped, boxes, margin);
+    std::vector<uint32_t> all(count);
+    for (uint32_t i = 0; i < count; ++i) all[i] = i;
+    std::unique_ptr<Node> root = builder.build(tree.bounds, 0, std::move(all));
+    tree.cells.resize(1);
+    layout(*root, 0, 0, tree);
     return tree;
 }
 

@@ -1,16 +1,17 @@
 // render: the mapped scene as the kernel sees it. Geometry arrays and octrees are read in
 // place from the scene file; surfaces and lights are unpacked once per render (a few dozen
-// bytes each). Intersection of rays with planes, spheres and triangles, and the octree walk.
+// bytes each). Intersection of rays with planes, spheres and triangles (watertight, Woop,
+// Benthin and Wald 2013), and the octree walk: front to back, eight children tested at once,
+// conservative in rounding (Ize 2013), with a fixed stack.
 #pragma once
+
+#include "schema/scene_generated.h"
 
 #include <cfloat>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/vec3.hpp>
-
-#include "schema/scene_generated.h"
 
 namespace rs::render {
 
@@ -66,7 +67,7 @@ struct GroupView {
     std::span<const fb::Triangle> triangles;
     bool octreeBuilt = false;
     glm::vec3 boundsLo{0.0f}, boundsHi{0.0f};
-    std::span<const fb::OctreeNode> nodes;
+    std::span<const fb::OctreeCell> cells;
     std::span<const uint32_t> refs;
 };
 
@@ -76,25 +77,46 @@ struct TraceCounters {
     uint64_t primitiveTests = 0;
 };
 
-struct RayConstants;
+struct GeometryOptions {
+    bool octree = true; // false: test every primitive of every group (the brute-force reference)
+    bool simd = true;   // false: the portable scalar kernels, which give the same hits bit for bit
+};
 
+struct RayData;
+struct Nearest;
+
+// The mapped geometry of one scene. Nearest hits are unique: among hits at the same distance
+// the first primitive in file order wins (planes, then each group's spheres and triangles), so
+// the octree finds exactly the hit that testing every primitive finds.
 class SceneGeometry {
   public:
-    explicit SceneGeometry(const fb::Scene& scene);
+    explicit SceneGeometry(const fb::Scene& scene, GeometryOptions options = {});
 
     // The nearest hit with tMin < t < tMax, skipping `exclude`.
     bool intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
                    TraceCounters& counters) const;
+
+    // For shadow rays: whether the segment tMin < t < tMax meets a primitive other than
+    // `exclude` whose surface is opaque (`opaque[surface] != 0`; an empty span makes every
+    // surface opaque, a surface past its end counts as opaque). Stops at the first such
+    // blocker found, in no particular order, so it is cheaper than intersect().
+    bool occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
+                  std::span<const uint8_t> opaque, TraceCounters& counters) const;
+
     SurfacePoint surfacePoint(const Ray& ray, const Hit& hit) const;
 
+    // Whether the SSE2 kernels run (the default build on x86-64) or the portable ones.
+    bool simd() const { return simd_; }
+
   private:
-    bool intersectGroup(uint32_t g, const Ray& ray, const RayConstants& w, float tMin, float& tMax,
-                        PrimitiveId exclude, Hit& hit, TraceCounters& counters) const;
-    bool intersectPrimitive(uint32_t g, uint32_t ref, const Ray& ray, const RayConstants& w,
-                            float tMin, float& tMax, PrimitiveId exclude, Hit& hit) const;
+    template <bool AnyHit>
+    bool trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
+               std::span<const uint8_t> opaque, TraceCounters& counters) const;
 
     std::span<const fb::Plane> planes_;
     std::vector<GroupView> groups_;
+    bool useOctree_ = true;
+    bool simd_ = false;
 };
 
 template <class T> std::span<const T> spanOf(const flatbuffers::Vector<const T*>* v) {
@@ -102,6 +124,8 @@ template <class T> std::span<const T> spanOf(const flatbuffers::Vector<const T*>
     return {reinterpret_cast<const T*>(v->Data()), v->size()};
 }
 
-inline glm::vec3 toGlm(const fb::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline glm::vec3 toGlm(const fb::Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
 
 } // namespace rs::render

@@ -109,7 +109,9 @@ struct Scene {
     std::vector<Light> lights; // definition order
     std::vector<Plane> planes;
     Group group;
+    // STARTRENDER DEPTH caps the octree when the script gave it; otherwise the compiler chooses.
     uint32_t octreeDepth = 3;
+    bool octreeDepthGiven = false;
     uint32_t minObjects = 3;
 };
 

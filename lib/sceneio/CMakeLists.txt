@@ -1,6 +1,7 @@
 add_library(rs_sceneio STATIC
   geometry_check.cpp
   geometry_writer.cpp
+  octree_stats.cpp
   reader.cpp
   writer.cpp
 )

@@ -1,7 +1,9 @@
-#include <cmath>
-
 #include "octree/octree.h"
 #include "sceneio/geometry_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace rs::sceneio::detail {
 
@@ -10,8 +12,51 @@ namespace {
 bool finite(const fb::Vec3* v) {
     return v && std::isfinite(v->x()) && std::isfinite(v->y()) && std::isfinite(v->z());
 }
-bool finite(float f) { return std::isfinite(f); }
-template <class T> size_t sizeOf(const flatbuffers::Vector<T>* v) { return v ? v->size() : 0; }
+bool finite(float f) {
+    return std::isfinite(f);
+}
+template <class T> size_t sizeOf(const flatbuffers::Vector<T>* v) {
+    return v ? v->size() : 0;
+}
+
+// Whether every float of a vector of Vec3 is finite, in one pass the compiler vectorises.
+bool allFinite(const flatbuffers::Vector<const fb::Vec3*>* v) {
+    if (!v || v->size() == 0) return true;
+    const uint8_t* p = v->Data();
+    size_t floats = size_t{v->size()} * 3;
+    uint32_t bad = 0;
+    for (size_t i = 0; i < floats; ++i) {
+        uint32_t bits;
+        std::memcpy(&bits, p + 4 * i, 4);
+        bad |= (bits & 0x7F800000u) == 0x7F800000u;
+    }
+    return bad == 0;
+}
+
+size_t firstNotFinite(const flatbuffers::Vector<const fb::Vec3*>* v) {
+    for (size_t i = 0; i < v->size(); ++i)
+        if (!finite(v->Get(static_cast<flatbuffers::uoffset_t>(i)))) return i;
+    return v->size();
+}
+
+// Cell bounds beyond this could overflow lo + hi when cells are split.
+constexpr float kMaxCoordinate = 1e30f;
+
+void checkOctree(Checker& check, const fb::Octree& o, const std::string& where) {
+    if (!check(sizeOf(o.cells()) >= 1, where + " octree has no root")) return;
+    const fb::Vec3 *lo = o.bounds_min(), *hi = o.bounds_max();
+    bool boundsOk = finite(lo) && finite(hi);
+    for (int a = 0; boundsOk && a < 3; ++a) {
+        float l = a == 0 ? lo->x() : a == 1 ? lo->y() : lo->z();
+        float h = a == 0 ? hi->x() : a == 1 ? hi->y() : hi->z();
+        boundsOk = l <= h && std::abs(l) <= kMaxCoordinate && std::abs(h) <= kMaxCoordinate;
+    }
+    check(boundsOk, where + " octree bounds are not finite, inverted or too large");
+    // Cells and references are not read here: the walk checks every child block, depth,
+    // reference range and reference as it meets them (render/geometry.cpp, childrenInRange),
+    // so a corrupt octree cannot make it read out of bounds, loop or overflow its stack, and
+    // opening a million-triangle scene does not read the 20 MB of its octree.
+}
 
 } // namespace
 
@@ -20,55 +65,56 @@ void checkGroup(Checker& check, const fb::Group& g, size_t surfaces, const std::
     if (g.spheres())
         for (size_t i = 0; i < g.spheres()->size(); ++i) {
             const fb::Sphere* s = g.spheres()->Get(static_cast<flatbuffers::uoffset_t>(i));
-            std::string at = where + " sphere " + std::to_string(i);
-            check(finite(&s->center()) && finite(s->radius()) && s->radius() > 0, at + " has a bad centre or radius");
-            check(s->surface() < surfaces, at + " names surface " + std::to_string(s->surface()) + " of " + std::to_string(surfaces));
+            bool ok = finite(&s->center()) && finite(s->radius()) && s->radius() > 0;
+            if (!ok || s->surface() >= surfaces) {
+                std::string at = where + " sphere " + std::to_string(i);
+                check(ok, at + " has a bad centre or radius");
+                check(s->surface() < surfaces, at + " names surface " +
+                                                   std::to_string(s->surface()) + " of " +
+                                                   std::to_string(surfaces));
+                return;
+            }
         }
-    if (g.vertices())
-        for (const fb::Vec3* v : *g.vertices()) check(finite(v), where + " has a vertex that is not finite");
-    if (g.normals())
-        for (const fb::Vec3* v : *g.normals()) check(finite(v), where + " has a normal that is not finite");
-    check(normals == 0 || normals == vertices, where + " has " + std::to_string(normals) + " normals for " + std::to_string(vertices) + " vertices");
+    if (!allFinite(g.vertices())) {
+        check(false,
+              where + " vertex " + std::to_string(firstNotFinite(g.vertices())) + " is not finite");
+        return;
+    }
+    if (!allFinite(g.normals())) {
+        check(false,
+              where + " normal " + std::to_string(firstNotFinite(g.normals())) + " is not finite");
+        return;
+    }
+    if (!check(normals == 0 || normals == vertices, where + " has " + std::to_string(normals) +
+                                                        " normals for " + std::to_string(vertices) +
+                                                        " vertices"))
+        return;
     size_t triangles = sizeOf(g.triangles());
-    if (g.triangles())
+    if (triangles > 0) {
+        const auto* t = reinterpret_cast<const fb::Triangle*>(g.triangles()->Data());
+        uint32_t topVertex = 0, topSurface = 0, smooth = 0;
         for (size_t i = 0; i < triangles; ++i) {
-            const fb::Triangle* t = g.triangles()->Get(static_cast<flatbuffers::uoffset_t>(i));
-            std::string at = where + " triangle " + std::to_string(i);
-            check(t->v0() < vertices && t->v1() < vertices && t->v2() < vertices, at + " has a vertex index out of range");
-            check((t->surface_flags() & 0x7FFFFFFFu) < surfaces, at + " names a surface out of range");
-            check(!(t->surface_flags() & 0x80000000u) || normals == vertices, at + " is smooth but the group has no normals");
+            topVertex = std::max({topVertex, t[i].v0(), t[i].v1(), t[i].v2()});
+            topSurface = std::max(topSurface, t[i].surface_flags() & 0x7FFFFFFFu);
+            smooth |= t[i].surface_flags() & 0x80000000u;
         }
+        bool smoothOk = !smooth || normals == vertices;
+        if (topVertex >= vertices || topSurface >= surfaces || !smoothOk) {
+            for (size_t i = 0; i < triangles; ++i) {
+                std::string at = where + " triangle " + std::to_string(i);
+                bool inRange = t[i].v0() < vertices && t[i].v1() < vertices && t[i].v2() < vertices;
+                bool surfaceOk = (t[i].surface_flags() & 0x7FFFFFFFu) < surfaces;
+                bool normalsOk = !(t[i].surface_flags() & 0x80000000u) || normals == vertices;
+                if (!check(inRange, at + " has a vertex index out of range") ||
+                    !check(surfaceOk, at + " names a surface out of range") ||
+                    !check(normalsOk, at + " is smooth but the group has no normals"))
+                    return;
+            }
+        }
+    }
     const fb::Octree& o = *g.octree();
     if (!o.built()) return;
-    size_t primitives = sizeOf(g.spheres()) + triangles;
-    size_t nodes = sizeOf(o.nodes()), refs = sizeOf(o.refs());
-    check(nodes >= 1, where + " octree has no root");
-    check(finite(o.bounds_min()) && finite(o.bounds_max()), where + " octree bounds are not finite");
-    for (int a = 0; a < 3; ++a) {
-        float lo = a == 0 ? o.bounds_min()->x() : a == 1 ? o.bounds_min()->y() : o.bounds_min()->z();
-        float hi = a == 0 ? o.bounds_max()->x() : a == 1 ? o.bounds_max()->y() : o.bounds_max()->z();
-        check(lo <= hi, where + " octree bounds are inverted");
-    }
-    if (!check.problem.empty() || nodes == 0) return;
-    // Children always come after their parent, so walking the nodes in order gives every
-    // node's depth and a corrupt file cannot make traversal loop or overflow its stack.
-    std::vector<uint8_t> depth(nodes, 0);
-    for (size_t i = 0; i < nodes && check.problem.empty(); ++i) {
-        const fb::OctreeNode* n = o.nodes()->Get(static_cast<flatbuffers::uoffset_t>(i));
-        std::string at = where + " octree node " + std::to_string(i);
-        if (n->count() == octree::kInner) {
-            if (!check(n->first() > i && n->first() <= nodes - 8 && nodes >= 8, at + " has children out of range")) break;
-            if (!check(depth[i] < octree::kMaxDepth, at + " is deeper than " + std::to_string(octree::kMaxDepth))) break;
-            for (uint32_t c = 0; c < 8; ++c)
-                depth[n->first() + c] = std::max<uint8_t>(depth[n->first() + c], depth[i] + 1);
-        } else {
-            if (!check(n->first() <= refs && n->count() <= refs - n->first(), at + " has references out of range")) break;
-        }
-    }
-    if (o.refs())
-        for (uint32_t r : *o.refs()) {
-            if (!check(r < primitives, where + " octree references primitive " + std::to_string(r) + " of " + std::to_string(primitives))) break;
-        }
+    checkOctree(check, o, where);
 }
 
 } // namespace rs::sceneio::detail

@@ -3,20 +3,26 @@
 // octree work changes.
 #pragma once
 
-#include <string>
-
-#include <glm/vec3.hpp>
-
+#include "octree/octree.h"
 #include "scene/model.h"
 #include "schema/scene_generated.h"
 
+#include <glm/vec3.hpp>
+#include <string>
+
 namespace rs::sceneio::detail {
 
-inline fb::Vec3 toFb(const glm::vec3& v) { return fb::Vec3(v.x, v.y, v.z); }
+inline fb::Vec3 toFb(const glm::vec3& v) {
+    return fb::Vec3(v.x, v.y, v.z);
+}
 
-// Writes a group with its octree, built for the scene's DEPTH and MINOBJECTS.
-flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb, const scene::Group& g,
-                                          const scene::Scene& s);
+// The octree of a group for the scene's DEPTH (a cap when the script gave it, else the
+// compiler's choice) and MINOBJECTS.
+octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s);
+
+// Writes a group with its octree.
+flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
+                                          const scene::Group& g, const scene::Scene& s);
 
 // Collects the first problem found; the message says where it is.
 struct Checker {
@@ -27,8 +33,10 @@ struct Checker {
     }
 };
 
-// Checks a group of a verified buffer: every index in range, numbers finite, the octree's
-// shape (children after their parent, at most octree::kMaxDepth deep).
+// Checks a group of a verified buffer: every sphere, vertex and triangle index in range,
+// numbers finite, the octree's root and bounds. The octree's cells and references are left to
+// the walk, which checks each as it meets it (docs/scene-file.md). A million triangles take a
+// few milliseconds: tight loops over the arrays, a message is worked out only on failure.
 void checkGroup(Checker& check, const fb::Group& g, size_t surfaces, const std::string& where);
 
 } // namespace rs::sceneio::detail

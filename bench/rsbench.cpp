@@ -1,0 +1,629 @@
+// rsbench: the octree benchmark (tools/bench runs it). For procedural meshes of 10k, 100k and
+// 1M triangles and the SPD scenes it measures, side by side in one run and on the same rays:
+// rsc's build time, rsrun's load time, primary and shadow rays per second, peak memory and
+// bytes per triangle for our octree and for Embree 3, brute force as a sanity check, and
+// POV-Ray 3.7 against rsrun rendering the same mesh scene. Each tracer runs in a child process
+// of its own, so peak memory is that process's (wait4).
+#include "compiler/compiler.h"
+#include "render/camera.h"
+#include "render/geometry.h"
+#include "sceneio/octree_stats.h"
+#include "sceneio/scene_file.h"
+#include "scenes.h"
+#include "tracing.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <glm/glm.hpp>
+#include <iostream>
+#include <map>
+#include <spawn.h>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+#include <vector>
+
+extern char** environ;
+
+namespace rs::bench {
+
+namespace {
+
+double now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+template <class T> void writeArray(const std::string& path, const std::vector<T>& v) {
+    std::ofstream f(path, std::ios::binary);
+    uint64_t n = v.size();
+    f.write(reinterpret_cast<const char*>(&n), 8);
+    f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
+}
+
+template <class T> std::vector<T> readArray(std::ifstream& f) {
+    uint64_t n = 0;
+    f.read(reinterpret_cast<char*>(&n), 8);
+    std::vector<T> v(n);
+    f.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
+    return v;
+}
+
+struct RaySet {
+    std::vector<RayRecord> primary, shadow;
+};
+
+void writeRays(const std::string& path, const RaySet& rays) {
+    std::ofstream f(path, std::ios::binary);
+    for (const auto* v : {&rays.primary, &rays.shadow}) {
+        uint64_t n = v->size();
+        f.write(reinterpret_cast<const char*>(&n), 8);
+        f.write(reinterpret_cast<const char*>(v->data()), std::streamsize(n * sizeof(RayRecord)));
+    }
+}
+
+RaySet readRays(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    RaySet r;
+    r.primary = readArray<RayRecord>(f);
+    r.shadow = readArray<RayRecord>(f);
+    return r;
+}
+
+render::Ray toRay(const RayRecord& r) {
+    return {{r.origin[0], r.origin[1], r.origin[2]},
+            {r.direction[0], r.direction[1], r.direction[2]}};
+}
+
+HitRecord toRecord(bool found, const render::Hit& h) {
+    if (!found) return {};
+    return {static_cast<uint32_t>(h.primitive.kind), h.primitive.index, h.t};
+}
+
+// Our tracer over the rays, `passes` times, best pass.
+TraceTimes traceOurs(const fb::Scene& scene, const RaySet& rays, unsigned threads, int passes,
+                     std::vector<HitRecord>& hits, std::vector<uint8_t>& blocked) {
+    TraceTimes times;
+    render::SceneGeometry geometry(scene);
+    {
+        render::TraceCounters c;
+        size_t n = std::min<size_t>(rays.primary.size(), 100'000);
+        for (size_t i = 0; i < n; ++i) {
+            render::Hit h;
+            geometry.intersect(toRay(rays.primary[i * rays.primary.size() / n]), 0.0f, INFINITY, {},
+                               h, c);
+        }
+        std::printf("cells_per_ray %.9g\ntests_per_ray %.9g\n", double(c.nodeVisits) / n,
+                    double(c.primitiveTests) / n);
+    }
+    hits.assign(rays.primary.size(), {});
+    blocked.assign(rays.shadow.size(), 0);
+    tbb::task_arena arena(static_cast<int>(threads));
+    times.primary = times.shadow = INFINITY;
+    for (int pass = 0; pass < passes; ++pass) {
+        double t0 = now();
+        arena.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<size_t>(0, rays.primary.size(), 256), [&](const auto& range) {
+                    render::TraceCounters c;
+                    for (size_t i = range.begin(); i != range.end(); ++i) {
+                        render::Hit h;
+                        bool found = geometry.intersect(toRay(rays.primary[i]), 0.0f,
+                                                        rays.primary[i].tMax, {}, h, c);
+                        hits[i] = toRecord(found, h);
+                    }
+                });
+        });
+        double t1 = now();
+        arena.execute([&] {
+            tbb::parallel_for(
+                tbb::blocked_range<size_t>(0, rays.shadow.size(), 256), [&](const auto& range) {
+                    render::TraceCounters c;
+                    for (size_t i = range.begin(); i != range.end(); ++i)
+                        blocked[i] = geometry.occluded(toRay(rays.shadow[i]), 0.0f,
+                                                       rays.shadow[i].tMax, {}, {}, c);
+                });
+        });
+        double t2 = now();
+        times.primary = std::min(times.primary, t1 - t0);
+        times.shadow = std::min(times.shadow, t2 - t1);
+    }
+    return times;
+}
+
+// The child process: one tracer, one thread count; key value lines on stdout.
+int child(const std::map<std::string, std::string>& a) {
+    std::string tool = a.at("child");
+    RaySet rays = readRays(a.at("rays"));
+    if (tool == "rays-only") {
+        std::vector<HitRecord> hits(rays.primary.size());
+        std::vector<uint8_t> blocked(rays.shadow.size());
+        std::printf("done 1\n");
+        return 0;
+    }
+    unsigned threads = static_cast<unsigned>(std::stoul(a.at("threads")));
+    int passes = std::stoi(a.at("passes"));
+    double t0 = now();
+    auto file = sceneio::SceneFile::open(a.at("scene"));
+    double loadFirst = now() - t0;
+    if (!file) {
+        std::fprintf(stderr, "%s\n", file.error().message.c_str());
+        return 1;
+    }
+    double loadBest = loadFirst;
+    for (int i = 0; i < 5; ++i) {
+        double s = now();
+        auto again = sceneio::SceneFile::open(a.at("scene"));
+        loadBest = std::min(loadBest, now() - s);
+    }
+    const fb::Scene& scene = *file->root().scenes()->Get(0);
+    std::vector<HitRecord> hits;
+    std::vector<uint8_t> blocked;
+    TraceTimes t = tool == "ours" ? traceOurs(scene, rays, threads, passes, hits, blocked)
+                                  : traceEmbree(scene, rays.primary, rays.shadow, threads,
+                                                tool == "embree-high", passes, hits, blocked);
+    if (tool == "ours") t.build = 0.0;
+    std::printf(
+        "load_first %.9g\nload_best %.9g\nbuild %.9g\nprimary %.9g\nshadow %.9g\nbytes %llu\n",
+        loadFirst, loadBest, t.build, t.primary, t.shadow,
+        static_cast<unsigned long long>(t.bytes));
+    if (a.count("hits")) {
+        writeArray(a.at("hits"), hits);
+        writeArray(a.at("hits") + ".shadow", blocked);
+    }
+    return 0;
+}
+
+struct ChildResult {
+    bool ok = false;
+    std::map<std::string, double> values;
+    double wall = 0.0;
+    double peakMB = 0.0;
+    std::string output;
+};
+
+// Runs argv[0] with the arguments in `dir`, its stdout (and stderr) to `log`.
+ChildResult run(const std::vector<std::string>& args, const std::string& dir,
+                const std::string& log) {
+    ChildResult r;
+    std::vector<char*> argv;
+    for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    std::string cwd = dir;
+    std::vector<std::string> envs;
+    pid_t pid;
+    // posix_spawn has no working-directory action in glibc 2.36; the child changes directory
+    // through `sh -c 'cd dir && exec ...'`. Linux hands a child the peak RSS of the process it
+    // was spawned from, so the peak comes from GNU time, whose own child starts afresh.
+    std::string command =
+        "cd '" + cwd + "' && exec /usr/bin/time -f 'maxrss_kb %M' -o '" + log + ".rss'";
+    for (const std::string& s : args) command += " '" + s + "'";
+    const char* shell[] = {"/bin/sh", "-c", command.c_str(), nullptr};
+    double start = now();
+    int rc = posix_spawn(&pid, "/bin/sh", &actions, nullptr, const_cast<char**>(shell), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) return r;
+    int status = 0;
+    struct rusage usage {};
+    wait4(pid, &status, 0, &usage);
+    r.wall = now() - start;
+    {
+        std::ifstream rss(log + ".rss");
+        std::string word;
+        double kb = 0;
+        while (rss >> word)
+            if (word == "maxrss_kb") rss >> kb;
+        r.peakMB = kb / 1024.0;
+    }
+    r.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    r.output = text.str();
+    std::istringstream lines(r.output);
+    std::string key;
+    double value;
+    std::string line;
+    while (std::getline(lines, line)) {
+        std::istringstream ls(line);
+        if (ls >> key >> value) r.values[key] = value;
+    }
+    return r;
+}
+
+// POV-Ray's own "Parse Time" etc. in seconds, from its statistics.
+double povTime(const std::string& output, const std::string& what) {
+    size_t at = output.find(what);
+    if (at == std::string::npos) return NAN;
+    size_t open = output.find('(', at), close = output.find(" seconds)", at);
+    if (open == std::string::npos || close == std::string::npos) return NAN;
+    return std::atof(output.substr(open + 1, close - open - 1).c_str());
+}
+
+struct Row {
+    std::string scene, tool;
+    uint64_t triangles = 0, spheres = 0;
+    unsigned threads = 1;
+    double buildS = NAN, loadMs = NAN, primaryMrays = NAN, shadowMrays = NAN, peakMB = NAN;
+    double bytesPerTriangle = NAN, primaryRatio = NAN, shadowRatio = NAN, wallS = NAN;
+    std::string note;
+};
+
+std::string fmt(double v, int digits = 2) {
+    if (std::isnan(v)) return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+struct Options {
+    std::string self, out = "bench-results", csv;
+    std::vector<uint32_t> sizes = {10'000, 100'000, 1'000'000};
+    bool spd = true, povray = true;
+    int passes = 3;
+    uint32_t width = 1024, height = 768;
+    std::string only;
+};
+
+class Bench {
+  public:
+    explicit Bench(Options o) : o_(std::move(o)) {}
+
+    int runAll() {
+        mkdir(o_.out.c_str(), 0755);
+        char buf[4096];
+        if (!realpath(o_.out.c_str(), buf)) return 1;
+        dir_ = buf;
+        std::vector<BenchScene> scenes;
+        for (uint32_t n : o_.sizes) scenes.push_back(torusScene(n, o_.width, o_.height));
+        if (o_.spd)
+            for (const char* name :
+                 {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"}) {
+                std::string error;
+                auto s =
+                    nffScene(std::string(RS_SHARED_DIR) + "/data/nff/spd/" + name + ".nff", &error);
+                if (s)
+                    scenes.push_back(std::move(*s));
+                else
+                    std::cerr << "rsbench: skipping " << name << ": " << error << "\n";
+            }
+        for (BenchScene& s : scenes) {
+            if (!o_.only.empty() && s.name.find(o_.only) == std::string::npos) continue;
+            benchScene(s);
+        }
+        printTable();
+        writeCsv();
+        return 0;
+    }
+
+  private:
+    void benchScene(BenchScene& b) {
+        std::cerr << "rsbench: " << b.name << "\n";
+        const scene::Group& g = b.program.scenes[0].group;
+        double t0 = now();
+        std::vector<uint8_t> bytes = serialize(b.program);
+        double build = now() - t0;
+        std::string rsb = dir_ + "/" + b.name + ".rsb";
+        {
+            std::ofstream f(rsb, std::ios::binary);
+            f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        }
+        auto file = sceneio::SceneFile::open(rsb);
+        if (!file) {
+            std::cerr << "rsbench: " << file.error().message << "\n";
+            return;
+        }
+        const fb::Scene& scene = *file->root().scenes()->Get(0);
+        sceneio::OctreeStats stats = sceneio::octreeStats(file->root())[0];
+        RaySet rays = makeRays(b, scene);
+        std::string raysPath = dir_ + "/" + b.name + ".rays";
+        writeRays(raysPath, rays);
+
+        Row base;
+        base.scene = b.name;
+        base.triangles = g.triangles.size();
+        base.spheres = g.spheres.size();
+        std::string info = "depth " + std::to_string(stats.depth) + ", " +
+                           fmt(stats.refsPerPrimitive) + " refs/prim, " +
+                           std::to_string(stats.cells) + " cells, file " +
+                           fmt(bytes.size() / 1e6, 1) + " MB";
+
+        ChildResult baseline = run({o_.self, "--child", "rays-only", "--rays", raysPath}, dir_,
+                                   dir_ + "/" + b.name + ".baseline.log");
+        double baseMB = baseline.ok ? baseline.peakMB : 0.0;
+
+        for (unsigned threads : {1u, 2u}) {
+            std::map<std::string, ChildResult> results;
+            for (const char* tool : {"ours", "embree", "embree-high"}) {
+                std::string hits = dir_ + "/" + b.name + "." + tool + ".hits";
+                std::vector<std::string> args = {o_.self,
+                                                 "--child",
+                                                 tool,
+                                                 "--scene",
+                                                 rsb,
+                                                 "--rays",
+                                                 raysPath,
+                                                 "--threads",
+                                                 std::to_string(threads),
+                                                 "--passes",
+                                                 std::to_string(o_.passes)};
+                if (threads == 1) args.insert(args.end(), {"--hits", hits});
+                ChildResult r = run(args, dir_, dir_ + "/" + b.name + "." + tool + ".log");
+                if (!r.ok) std::cerr << "rsbench: " << tool << " failed:\n" << r.output << "\n";
+                results[tool] = r;
+            }
+            const ChildResult& ours = results["ours"];
+            for (const char* tool : {"ours", "embree", "embree-high"}) {
+                const ChildResult& r = results[tool];
+                if (!r.ok) continue;
+                Row row = base;
+                row.tool = tool == std::string("ours") ? "octree" : tool;
+                row.threads = threads;
+                row.primaryMrays = rays.primary.size() / r.values.at("primary") / 1e6;
+                row.shadowMrays = rays.shadow.size() / r.values.at("shadow") / 1e6;
+                row.peakMB = r.peakMB - baseMB;
+                if (row.tool == "octree") {
+                    row.buildS = build;
+                    row.loadMs = r.values.at("load_first") * 1e3;
+                    row.bytesPerTriangle = base.triangles ? stats.bytesPerTriangle : NAN;
+                    row.note =
+                        info + ", load best " + fmt(r.values.at("load_best") * 1e3) + " ms, " +
+                        fmt(r.values.count("cells_per_ray") ? r.values.at("cells_per_ray") : NAN,
+                            1) +
+                        " cells and " +
+                        fmt(r.values.count("tests_per_ray") ? r.values.at("tests_per_ray") : NAN,
+                            1) +
+                        " tests per primary ray";
+                } else {
+                    row.buildS = r.values.at("build");
+                    row.bytesPerTriangle =
+                        base.triangles ? r.values.at("bytes") / base.triangles : NAN;
+                    if (ours.ok) {
+                        row.primaryRatio = ours.values.at("primary") > 0
+                                               ? r.values.at("primary") / ours.values.at("primary")
+                                               : NAN;
+                        row.shadowRatio = r.values.at("shadow") / ours.values.at("shadow");
+                    }
+                    if (threads == 1) row.note = compareHits(b.name, tool);
+                }
+                rows_.push_back(row);
+            }
+        }
+        if (base.triangles <= 20'000) bruteForce(b, scene, rays);
+        if (o_.povray && b.name.rfind("torus", 0) == 0) povray(b, rsb, base);
+    }
+
+    // Primary rays from the job's camera through every pixel; a shadow ray towards the light
+    // from each primary hit, leaving the surface as rsrun does.
+    RaySet makeRays(const BenchScene& b, const fb::Scene& scene) {
+        const scene::Job& j = b.program.jobs[0];
+        render::Camera camera(glm::dvec3(j.camera.position), glm::dvec3(j.camera.viewpoint),
+                              glm::dvec3(j.camera.viewup), j.camera.fovX, j.camera.fovY, j.width,
+                              j.height);
+        RaySet rays;
+        rays.primary.resize(size_t{j.width} * j.height);
+        for (uint32_t y = 0; y < j.height; ++y)
+            for (uint32_t x = 0; x < j.width; ++x) {
+                render::Ray r = camera.pixelRay(x, y);
+                rays.primary[size_t{y} * j.width + x] = {
+                    {r.origin.x, r.origin.y, r.origin.z},
+                    {r.direction.x, r.direction.y, r.direction.z},
+                    INFINITY};
+            }
+        render::SceneGeometry geometry(scene);
+        std::vector<RayRecord> shadow(rays.primary.size());
+        std::vector<uint8_t> has(rays.primary.size(), 0);
+        tbb::parallel_for(
+            tbb::blocked_range<size_t>(0, rays.primary.size()), [&](const auto& range) {
+                render::TraceCounters c;
+                for (size_t i = range.begin(); i != range.end(); ++i) {
+                    render::Ray r = toRay(rays.primary[i]);
+                    render::Hit h;
+                    if (!geometry.intersect(r, 0.0f, INFINITY, {}, h, c)) continue;
+                    render::SurfacePoint sp = geometry.surfacePoint(r, h);
+                    glm::vec3 toLight = b.light - sp.position;
+                    glm::vec3 side = glm::dot(toLight, sp.geometricNormal) >= 0
+                                         ? sp.geometricNormal
+                                         : -sp.geometricNormal;
+                    glm::vec3 o =
+                        sp.position + render::offsetDistance(r.origin, h.t, sp.position) * side;
+                    glm::vec3 d = b.light - o;
+                    float dist = glm::length(d);
+                    if (!(dist > 0)) continue;
+                    d /= dist;
+                    shadow[i] = {{o.x, o.y, o.z}, {d.x, d.y, d.z}, dist};
+                    has[i] = 1;
+                }
+            });
+        for (size_t i = 0; i < shadow.size(); ++i)
+            if (has[i]) rays.shadow.push_back(shadow[i]);
+        return rays;
+    }
+
+    std::string compareHits(const std::string& name, const std::string& tool) {
+        std::ifstream a(dir_ + "/" + name + ".ours.hits", std::ios::binary),
+            b(dir_ + "/" + name + "." + tool + ".hits", std::ios::binary);
+        auto ours = readArray<HitRecord>(a);
+        auto theirs = readArray<HitRecord>(b);
+        std::ifstream as(dir_ + "/" + name + ".ours.hits.shadow", std::ios::binary),
+            bs(dir_ + "/" + name + "." + tool + ".hits.shadow", std::ios::binary);
+        auto oursS = readArray<uint8_t>(as);
+        auto theirsS = readArray<uint8_t>(bs);
+        size_t differ = 0, ties = 0, shadowDiffer = 0;
+        for (size_t i = 0; i < std::min(ours.size(), theirs.size()); ++i) {
+            const HitRecord &x = ours[i], &y = theirs[i];
+            if (x.kind == y.kind && x.index == y.index) continue;
+            if (x.kind && y.kind && std::abs(x.t - y.t) <= 1e-4f * std::max(x.t, y.t))
+                ++ties;
+            else
+                ++differ;
+        }
+        for (size_t i = 0; i < std::min(oursS.size(), theirsS.size()); ++i)
+            shadowDiffer += oursS[i] != theirsS[i];
+        return "vs octree: " + std::to_string(differ) + " primary differ, " + std::to_string(ties) +
+               " ties, " + std::to_string(shadowDiffer) + " shadow differ";
+    }
+
+    void bruteForce(const BenchScene& b, const fb::Scene& scene, const RaySet& rays) {
+        render::SceneGeometry octree(scene), brute(scene, {false, true});
+        size_t n = std::min<size_t>(rays.primary.size(), 20'000), differ = 0;
+        render::TraceCounters c;
+        double t0 = now();
+        std::vector<HitRecord> bf(n);
+        for (size_t i = 0; i < n; ++i) {
+            render::Hit h;
+            bool f = brute.intersect(toRay(rays.primary[i * rays.primary.size() / n]), 0.0f,
+                                     INFINITY, {}, h, c);
+            bf[i] = toRecord(f, h);
+        }
+        double seconds = now() - t0;
+        for (size_t i = 0; i < n; ++i) {
+            render::Hit h;
+            bool f = octree.intersect(toRay(rays.primary[i * rays.primary.size() / n]), 0.0f,
+                                      INFINITY, {}, h, c);
+            HitRecord o = toRecord(f, h);
+            if (o.kind != bf[i].kind || o.index != bf[i].index || o.t != bf[i].t) ++differ;
+        }
+        Row row;
+        row.scene = b.name;
+        row.tool = "brute force";
+        row.triangles = b.program.scenes[0].group.triangles.size();
+        row.spheres = b.program.scenes[0].group.spheres.size();
+        row.primaryMrays = n / seconds / 1e6;
+        row.note =
+            std::to_string(n) + " rays, " + std::to_string(differ) + " differ from the octree";
+        rows_.push_back(row);
+    }
+
+    void povray(const BenchScene& b, const std::string& rsb, const Row& base) {
+        std::string pov = dir_ + "/" + b.name + ".pov";
+        {
+            std::ofstream f(pov);
+            f << povrayScene(b);
+        }
+        const scene::Job& j = b.program.jobs[0];
+        for (unsigned threads : {1u, 2u}) {
+            ChildResult ours = run({RS_RSRUN_PATH, rsb, "--job", "0", "-o", b.name + ".rsrun.png",
+                                    "--threads", std::to_string(threads), "-q"},
+                                   dir_, dir_ + "/" + b.name + ".rsrun.log");
+            ChildResult pr = run({"povray", "+I" + pov, "+O" + b.name + ".povray.png",
+                                  "+W" + std::to_string(j.width), "+H" + std::to_string(j.height),
+                                  "-D", "-A", "+FN", "+WT" + std::to_string(threads)},
+                                 dir_, dir_ + "/" + b.name + ".povray.log");
+            Row r = base;
+            r.tool = "rsrun";
+            r.threads = threads;
+            r.wallS = ours.wall;
+            r.peakMB = ours.peakMB;
+            r.note = ours.ok ? "full render: primary + shadow rays, shading, PNG" : "rsrun failed";
+            rows_.push_back(r);
+            Row p = base;
+            p.tool = "povray";
+            p.threads = threads;
+            p.wallS = pr.wall;
+            p.peakMB = pr.peakMB;
+            p.primaryRatio = pr.wall / ours.wall;
+            p.note = pr.ok ? "parse " + fmt(povTime(pr.output, "Parse Time"), 2) + " s, bounding " +
+                                 fmt(povTime(pr.output, "Bounding Time"), 2) + " s, render " +
+                                 fmt(povTime(pr.output, "Render Time"), 2) + " s"
+                           : "povray failed (see " + b.name + ".povray.log)";
+            rows_.push_back(p);
+        }
+    }
+
+    void printTable() {
+        std::printf("\n%-14s %9s %-12s %2s %8s %8s %9s %9s %8s %7s %7s %7s %8s  %s\n", "scene",
+                    "triangles", "tool", "th", "build s", "load ms", "prim Mr/s", "shad Mr/s",
+                    "peak MB", "B/tri", "prim x", "shad x", "wall s", "notes");
+        for (const Row& r : rows_)
+            std::printf("%-14s %9llu %-12s %2u %8s %8s %9s %9s %8s %7s %7s %7s %8s  %s\n",
+                        r.scene.c_str(), static_cast<unsigned long long>(r.triangles),
+                        r.tool.c_str(), r.threads, fmt(r.buildS, 3).c_str(),
+                        fmt(r.loadMs, 2).c_str(), fmt(r.primaryMrays).c_str(),
+                        fmt(r.shadowMrays).c_str(), fmt(r.peakMB, 1).c_str(),
+                        fmt(r.bytesPerTriangle, 1).c_str(), fmt(r.primaryRatio).c_str(),
+                        fmt(r.shadowRatio).c_str(), fmt(r.wallS, 2).c_str(), r.note.c_str());
+        std::printf("\nprim x / shad x: Embree's time over the octree's for the same rays (above "
+                    "1: the octree "
+                    "is faster); for povray: its wall time over rsrun's.\n");
+    }
+
+    void writeCsv() {
+        std::string path = o_.csv.empty() ? dir_ + "/bench.csv" : o_.csv;
+        std::ofstream f(path);
+        f << "scene,triangles,spheres,tool,threads,build_s,load_ms,primary_mrays,shadow_mrays,peak_"
+             "mb,"
+             "bytes_per_triangle,primary_ratio,shadow_ratio,wall_s,notes\n";
+        for (const Row& r : rows_)
+            f << r.scene << ',' << r.triangles << ',' << r.spheres << ',' << r.tool << ','
+              << r.threads << ',' << fmt(r.buildS, 4) << ',' << fmt(r.loadMs, 3) << ','
+              << fmt(r.primaryMrays, 3) << ',' << fmt(r.shadowMrays, 3) << ',' << fmt(r.peakMB, 1)
+              << ',' << fmt(r.bytesPerTriangle, 2) << ',' << fmt(r.primaryRatio, 3) << ','
+              << fmt(r.shadowRatio, 3) << ',' << fmt(r.wallS, 3) << ",\"" << r.note << "\"\n";
+        std::cerr << "rsbench: wrote " << path << "\n";
+    }
+
+    Options o_;
+    std::string dir_;
+    std::vector<Row> rows_;
+};
+
+} // namespace
+
+} // namespace rs::bench
+
+int main(int argc, char** argv) {
+    std::map<std::string, std::string> a;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        std::string k = argv[i];
+        if (k.rfind("--", 0) != 0) {
+            std::cerr << "usage: rsbench [--out DIR] [--csv FILE] [--sizes N,N,...] [--spd 0|1] "
+                         "[--povray 0|1] "
+                         "[--passes N] [--width W] [--height H] [--only NAME]\n";
+            return 2;
+        }
+        a[k.substr(2)] = argv[i + 1];
+    }
+    if (argc % 2 == 0) {
+        std::cerr << "rsbench: every option takes a value\n";
+        return 2;
+    }
+    if (a.count("child")) return rs::bench::child(a);
+    rs::bench::Options o;
+    char self[4096];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return 1;
+    self[n] = 0;
+    o.self = self;
+    if (a.count("out")) o.out = a["out"];
+    if (a.count("csv")) o.csv = a["csv"];
+    if (a.count("sizes")) {
+        o.sizes.clear();
+        std::stringstream s(a["sizes"]);
+        std::string item;
+        while (std::getline(s, item, ','))
+            if (!item.empty()) o.sizes.push_back(static_cast<uint32_t>(std::stoul(item)));
+    }
+    if (a.count("spd")) o.spd = a["spd"] != "0";
+    if (a.count("povray")) o.povray = a["povray"] != "0";
+    if (a.count("passes")) o.passes = std::stoi(a["passes"]);
+    if (a.count("width")) o.width = static_cast<uint32_t>(std::stoul(a["width"]));
+    if (a.count("height")) o.height = static_cast<uint32_t>(std::stoul(a["height"]));
+    if (a.count("only")) o.only = a["only"];
+    return rs::bench::Bench(o).runAll();
+}

@@ -1,0 +1,227 @@
+// The octree builder: RayStorm's MINOBJECTS and DEPTH, a depth that follows the scene, a
+// primitive in every cell it touches, the layout the scene file promises, determinism.
+#include "octree/octree.h"
+#include "octree_scenes.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <random>
+
+namespace rs {
+namespace {
+
+struct Soup {
+    std::vector<octree::Sphere> spheres;
+    std::vector<glm::vec3> vertices;
+    std::vector<std::array<uint32_t, 3>> triangles;
+    octree::Input input() const { return {spheres, vertices, triangles}; }
+};
+
+Soup fromGroup(const scene::Group& g) {
+    Soup s;
+    for (const auto& sp : g.spheres) s.spheres.push_back({sp.center, sp.radius});
+    s.vertices = g.vertices;
+    for (const auto& t : g.triangles) s.triangles.push_back(t.v);
+    return s;
+}
+
+octree::Options capped(uint32_t depth, uint32_t minObjects = 3) {
+    octree::Options o;
+    o.maxDepth = depth;
+    o.minObjects = minObjects;
+    o.depthChosen = false;
+    return o;
+}
+
+// Visits every cell with its box and depth.
+void walk(const octree::Octree& t,
+          const std::function<void(uint32_t, const octree::Box&, uint32_t)>& f, uint32_t cell = 0,
+          octree::Box box = {}, uint32_t depth = 0) {
+    if (cell == 0 && depth == 0) box = t.bounds;
+    f(cell, box, depth);
+    const octree::Cell& c = t.cells[cell];
+    if (!octree::isInner(c.info)) return;
+    uint32_t mask = c.info & 0xFF;
+    for (uint32_t child = 0; child < 8; ++child)
+        if (mask & (1u << child))
+            walk(t, f, c.first + octree::childSlot(mask, child), octree::childBox(box, child),
+                 depth + 1);
+}
+
+TEST(OctreeBuild, MinObjectsDecidesWhetherThereIsAnOctree) {
+    std::mt19937 rng(1);
+    Soup s = fromGroup(test::randomSoup(rng, 3, 0));
+    EXPECT_FALSE(octree::build(s.input(), capped(3, 3)).built) << "3 primitives, MINOBJECTS 3";
+    EXPECT_TRUE(octree::build(s.input(), capped(3, 2)).built);
+    Soup one = fromGroup(test::randomSoup(rng, 1, 0));
+    EXPECT_TRUE(octree::build(one.input(), capped(3, 0)).built);
+    EXPECT_FALSE(octree::build(Soup{}.input(), capped(3, 0)).built);
+}
+
+TEST(OctreeBuild, DepthCapsTheTree) {
+    scene::Group mesh = test::tessellatedSphere(64, 128, glm::vec3(0), 1.0f);
+    Soup s = fromGroup(mesh);
+    octree::Octree flat = octree::build(s.input(), capped(0));
+    ASSERT_TRUE(flat.built);
+    EXPECT_EQ(flat.cells.size(), 1u);
+    EXPECT_EQ(flat.depth, 0u);
+    EXPECT_EQ(flat.refs.size(), mesh.triangles.size());
+    for (uint32_t d : {1u, 2u, 3u, 10u}) {
+        octree::Octree t = octree::build(s.input(), capped(d));
+        EXPECT_LE(t.depth, d);
+        EXPECT_EQ(t.maxDepth, d);
+        EXPECT_FALSE(t.depthChosen);
+    }
+    octree::Options chosen;
+    octree::Octree deep = octree::build(s.input(), chosen);
+    EXPECT_TRUE(deep.depthChosen);
+    EXPECT_EQ(deep.maxDepth, octree::kMaxDepth);
+    EXPECT_GT(deep.depth, 3u) << "16k triangles are worth more than RayStorm's default depth";
+    EXPECT_LE(deep.depth, octree::kMaxDepth);
+    EXPECT_LT(double(deep.refs.size()) / mesh.triangles.size(), 4.5) << "references per triangle";
+}
+
+// Where splitting cannot separate the primitives (every triangle crosses the whole scene) the
+// cost estimate keeps one leaf; a small dense cluster in a big empty scene gets deep cells
+// there only.
+TEST(OctreeBuild, TheDepthFollowsTheScene) {
+    Soup crossing;
+    std::mt19937 rng(2);
+    for (int i = 0; i < 40; ++i) {
+        uint32_t b = uint32_t(crossing.vertices.size());
+        glm::vec3 d = test::randomDirection(rng);
+        crossing.vertices.insert(crossing.vertices.end(),
+                                 {-10.0f * d, 10.0f * d + 0.01f * test::randomDirection(rng),
+                                  0.5f * test::randomDirection(rng)});
+        crossing.triangles.push_back({b, b + 1, b + 2});
+    }
+    octree::Octree t = octree::build(crossing.input(), octree::Options{});
+    EXPECT_LE(t.depth, 1u) << "splitting 40 triangles through one point does not pay";
+
+    scene::Group cluster = test::tessellatedSphere(32, 64, glm::vec3(9.0f), 0.05f);
+    cluster.spheres.push_back({glm::vec3(-10.0f), 0.5f, 0});
+    Soup c = fromGroup(cluster);
+    octree::Octree ct = octree::build(c.input(), octree::Options{});
+    EXPECT_GE(ct.depth, 8u);
+    size_t leaves = 0;
+    walk(ct, [&](uint32_t cell, const octree::Box&, uint32_t) {
+        leaves += !octree::isInner(ct.cells[cell].info);
+    });
+    EXPECT_LT(leaves, 4 * cluster.triangles.size()) << "empty space is not subdivided";
+}
+
+// Every point of every triangle and sphere lies in a leaf that lists it: sample points, walk down
+// to the leaf holding each, and look for the primitive there.
+TEST(OctreeBuild, EveryPrimitiveIsInEveryLeafItTouches) {
+    std::mt19937 rng(3);
+    scene::Group g = test::randomSoup(rng, 300, 30);
+    // Triangles lying exactly in axis planes, where a bounding-box test is exact and rounding is
+    // not.
+    for (int i = 0; i < 30; ++i) {
+        uint32_t b = uint32_t(g.vertices.size());
+        glm::vec3 p = test::randomInBox(rng, glm::vec3(-1), glm::vec3(1));
+        g.vertices.insert(g.vertices.end(),
+                          {p, p + glm::vec3(0.3f, 0.0f, 0.1f), p + glm::vec3(0.1f, 0.0f, 0.4f)});
+        g.triangles.push_back({{b, b + 1, b + 2}, 0, false});
+    }
+    Soup s = fromGroup(g);
+    octree::Octree t = octree::build(s.input(), octree::Options{});
+    ASSERT_GE(t.depth, 3u);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    size_t missing = 0, samples = 0;
+    auto check = [&](glm::vec3 p, uint32_t ref) {
+        ++samples;
+        uint32_t cell = 0;
+        octree::Box box = t.bounds;
+        while (octree::isInner(t.cells[cell].info)) {
+            uint32_t child = 0;
+            for (int a = 0; a < 3; ++a)
+                if (p[a] >= octree::midpoint(box.lo[a], box.hi[a])) child |= 1u << a;
+            uint32_t mask = t.cells[cell].info & 0xFF;
+            if (!(mask & (1u << child))) {
+                ++missing; // the point is in a cell stored as empty
+                return;
+            }
+            cell = t.cells[cell].first + octree::childSlot(mask, child);
+            box = octree::childBox(box, child);
+        }
+        const octree::Cell& leaf = t.cells[cell];
+        if (!std::binary_search(t.refs.begin() + leaf.first,
+                                t.refs.begin() + leaf.first + leaf.info, ref))
+            ++missing;
+    };
+    uint32_t spheres = uint32_t(s.spheres.size());
+    for (uint32_t i = 0; i < s.triangles.size(); ++i) {
+        const auto& tri = s.triangles[i];
+        for (int k = 0; k < 200; ++k) {
+            float a = u(rng), b = u(rng);
+            if (a + b > 1) a = 1 - a, b = 1 - b;
+            glm::vec3 p0 = s.vertices[tri[0]], p1 = s.vertices[tri[1]], p2 = s.vertices[tri[2]];
+            check(p0 + a * (p1 - p0) + b * (p2 - p0), spheres + i);
+        }
+        for (int k = 0; k < 3; ++k) check(s.vertices[tri[k]], spheres + i);
+    }
+    for (uint32_t i = 0; i < spheres; ++i)
+        for (int k = 0; k < 200; ++k)
+            check(s.spheres[i].center + s.spheres[i].radius * test::randomDirection(rng), i);
+    EXPECT_EQ(missing, 0u) << "of " << samples << " sample points";
+}
+
+TEST(OctreeBuild, LayoutIsWhatTheSceneFilePromises) {
+    std::mt19937 rng(4);
+    Soup s = fromGroup(test::randomSoup(rng, 2000, 100));
+    octree::Octree t = octree::build(s.input(), octree::Options{});
+    ASSERT_TRUE(t.built);
+    for (int a = 0; a < 3; ++a)
+        EXPECT_EQ(t.bounds.hi[a] - t.bounds.lo[a], t.bounds.hi[0] - t.bounds.lo[0]) << "a cube";
+    uint32_t maxDepth = 0;
+    std::vector<int> parents(t.cells.size(), 0);
+    for (uint32_t i = 0; i < t.cells.size(); ++i) {
+        const octree::Cell& c = t.cells[i];
+        if (octree::isInner(c.info)) {
+            uint32_t mask = c.info & 0xFF;
+            ASSERT_NE(mask, 0u);
+            ASSERT_GT(c.first, i) << "children come after their parent";
+            for (uint32_t k = 0; k < octree::kBitCount[mask]; ++k) ++parents[c.first + k];
+        } else {
+            ASSERT_GE(c.info, 1u) << "no empty leaves are stored";
+            ASSERT_LE(c.first + c.info, t.refs.size());
+            EXPECT_TRUE(
+                std::is_sorted(t.refs.begin() + c.first, t.refs.begin() + c.first + c.info));
+        }
+    }
+    for (uint32_t i = 1; i < parents.size(); ++i) ASSERT_EQ(parents[i], 1) << "cell " << i;
+    walk(t, [&](uint32_t, const octree::Box&, uint32_t d) { maxDepth = std::max(maxDepth, d); });
+    EXPECT_EQ(maxDepth, t.depth);
+}
+
+TEST(OctreeBuild, BuildIsDeterministic) {
+    std::mt19937 rng(5);
+    Soup s = fromGroup(test::tessellatedSphere(128, 256, glm::vec3(0.5f), 3.0f));
+    octree::Octree a = octree::build(s.input(), octree::Options{});
+    octree::Octree b = octree::build(s.input(), octree::Options{});
+    ASSERT_EQ(a.cells.size(), b.cells.size());
+    EXPECT_EQ(0,
+              std::memcmp(a.cells.data(), b.cells.data(), a.cells.size() * sizeof(octree::Cell)));
+    EXPECT_EQ(a.refs, b.refs);
+}
+
+TEST(OctreeBuild, TriangleBoxTestIsExactOnTouchingAndSeparatedCases) {
+    glm::dvec3 lo(0.0), hi(1.0);
+    EXPECT_TRUE(octree::triangleTouchesBox({0.5f, 0.5f, 0.5f}, {2, 2, 2}, {2, 0, 2}, lo, hi));
+    EXPECT_TRUE(octree::triangleTouchesBox({1, 0, 0}, {2, 0, 0}, {2, 1, 0}, lo, hi))
+        << "touches an edge";
+    EXPECT_TRUE(octree::triangleTouchesBox({-1, -1, 0.5f}, {3, -1, 0.5f}, {-1, 3, 0.5f}, lo, hi))
+        << "plane through the box, no vertex inside";
+    EXPECT_FALSE(octree::triangleTouchesBox({0.8f, 2, 0.5f}, {2, 0.8f, 0.5f}, {2, 2, 0.5f}, lo, hi))
+        << "bounding boxes overlap, the triangle passes the corner";
+    EXPECT_FALSE(octree::triangleTouchesBox({2.2f, 0.5f, 0.5f}, {0.5f, 2.2f, 0.5f},
+                                            {0.5f, 0.5f, 2.2f}, lo, hi))
+        << "its plane passes the corner";
+}
+
+} // namespace
+} // namespace rs

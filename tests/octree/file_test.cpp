@@ -1,0 +1,220 @@
+// The octree in the scene file: DEPTH and MINOBJECTS through the compiler, the statistics
+// rsdump prints, and validation: a corrupt octree is refused with a message or traced without
+// reading out of bounds, looping or overflowing the stack (this test also runs under ASan and
+// UBSan).
+#include "octree/octree.h"
+#include "octree_scenes.h"
+#include "render/geometry.h"
+#include "sceneio/octree_stats.h"
+#include "test_support.h"
+
+#include <cstring>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <random>
+#include <sstream>
+
+namespace rs {
+namespace {
+
+// A scene file with one triangle and one sphere and the octree given as raw cells.
+std::vector<uint8_t> rawFile(const std::vector<fb::OctreeCell>& cells,
+                             const std::vector<uint32_t>& refs) {
+    flatbuffers::FlatBufferBuilder fbb;
+    fb::Vec3 one(1, 1, 1), zero(0, 0, 0);
+    std::vector<flatbuffers::Offset<fb::Surface>> surfaces = {
+        fb::CreateSurface(fbb, fbb.CreateString("s"), &one, &one, &one, &zero, &one, &zero, &zero)};
+    std::vector<fb::Sphere> spheres = {fb::Sphere(fb::Vec3(0.5f, 0.5f, 0.5f), 0.25f, 0)};
+    std::vector<fb::Vec3> vertices = {fb::Vec3(0, 0, 0), fb::Vec3(1, 0, 0), fb::Vec3(0, 1, 1)};
+    std::vector<fb::Triangle> triangles = {fb::Triangle(0, 1, 2, 0)};
+    fb::Vec3 lo(-0.5f, -0.5f, -0.5f), hi(1.5f, 1.5f, 1.5f);
+    auto octree = fb::CreateOctree(fbb, true, octree::kMaxDepth, octree::kMaxDepth, &lo, &hi,
+                                   fbb.CreateVector(refs), fbb.CreateVectorOfStructs(cells), true);
+    std::vector<flatbuffers::Offset<fb::Group>> groups = {fb::CreateGroup(
+        fbb, fbb.CreateVectorOfStructs(spheres), fbb.CreateVectorOfStructs(vertices), 0,
+        fbb.CreateVectorOfStructs(triangles), octree)};
+    std::vector<flatbuffers::Offset<fb::Scene>> scenes = {
+        fb::CreateScene(fbb, fbb.CreateVector(surfaces), 0, 0, fbb.CreateVector(groups))};
+    auto root = fb::CreateSceneFile(fbb, sceneio::kFormatVersion, fbb.CreateString("test"),
+                                    fbb.CreateString("raw"), fbb.CreateVector(scenes));
+    fb::FinishSceneFileBuffer(fbb, root);
+    return {fbb.GetBufferPointer(), fbb.GetBufferPointer() + fbb.GetSize()};
+}
+
+// A chain of inner cells, each with one child (child 0 = the lower corner), ending in a leaf
+// that holds both primitives.
+std::vector<fb::OctreeCell> chain(uint32_t depth) {
+    std::vector<fb::OctreeCell> cells;
+    for (uint32_t i = 0; i < depth; ++i) cells.emplace_back(i + 1, octree::kInner | 1u);
+    cells.emplace_back(0, 2);
+    return cells;
+}
+
+// Rays from random points and from the root's lower corner (where chain() puts its leaf) to
+// random points of the triangle.
+size_t traceSome(const sceneio::SceneFile& file, int rays) {
+    render::SceneGeometry g(*file.root().scenes()->Get(0));
+    render::SceneGeometry scalar(*file.root().scenes()->Get(0), {true, false});
+    std::mt19937 rng(1);
+    size_t hits = 0;
+    for (int i = 0; i < rays; ++i) {
+        glm::vec3 o =
+            i % 2 ? glm::vec3(-0.5f) : test::randomInBox(rng, glm::vec3(-1), glm::vec3(2));
+        float a = std::uniform_real_distribution<float>(0.0f, 0.5f)(rng);
+        glm::vec3 target = glm::vec3(0) + a * glm::vec3(1, 0, 0) + a * glm::vec3(0, 1, 1);
+        render::Ray r{o, glm::normalize(target - o)};
+        render::Hit h;
+        render::TraceCounters c;
+        hits += g.intersect(r, 0.0f, INFINITY, {}, h, c);
+        hits += scalar.intersect(r, 0.0f, INFINITY, {}, h, c);
+        hits += g.occluded(r, 0.0f, INFINITY, {}, {}, c);
+    }
+    return hits;
+}
+
+TEST(OctreeFile, ValidTreesUpToTheDepthLimitLoadAndTrace) {
+    auto file =
+        sceneio::SceneFile::fromBuffer(rawFile(chain(octree::kMaxDepth), {0, 1}), "raw.rsb");
+    ASSERT_TRUE(file) << file.error().message;
+    EXPECT_GT(traceSome(*file, 2000), 0u);
+    auto leafOnly =
+        sceneio::SceneFile::fromBuffer(rawFile({fb::OctreeCell(0, 2)}, {0, 1}), "raw.rsb");
+    ASSERT_TRUE(leafOnly) << leafOnly.error().message;
+    EXPECT_GT(traceSome(*leafOnly, 2000), 0u);
+}
+
+// The file is opened without reading the cells and references; the walk checks them. Trees
+// that would loop, overflow the stack or read out of bounds are traced safely, and what they
+// reach still comes out right.
+TEST(OctreeFile, CorruptTreesAreTracedSafely) {
+    std::vector<std::pair<std::vector<fb::OctreeCell>, std::vector<uint32_t>>> corrupt = {
+        {chain(octree::kMaxDepth + 4), {0, 1}},                // too deep
+        {{fb::OctreeCell(0, octree::kInner | 0xFFu)}, {0, 1}}, // its own children
+        {{fb::OctreeCell(1, octree::kInner | 3u), fb::OctreeCell(0, 2)},
+         {0, 1}},                                                            // one of two stored
+        {{fb::OctreeCell(1, octree::kInner), fb::OctreeCell(0, 2)}, {0, 1}}, // no children
+        {{fb::OctreeCell(1, 2)}, {0, 1}},                                    // refs past the end
+        {{fb::OctreeCell(0, 0xFFFFFFF)}, {0, 1}},
+        {{fb::OctreeCell(0, 2)}, {0, 7}}, // no primitive 7
+        {{fb::OctreeCell(0xFFFFFFF0u, octree::kInner | 0xFFu)}, {}},
+    };
+    for (size_t i = 0; i < corrupt.size(); ++i) {
+        auto file =
+            sceneio::SceneFile::fromBuffer(rawFile(corrupt[i].first, corrupt[i].second), "raw.rsb");
+        ASSERT_TRUE(file) << i << ": " << file.error().message;
+        traceSome(*file, 500);
+    }
+    // A chain deeper than the limit ends where the walk stops descending: its leaf is never met.
+    auto deep =
+        sceneio::SceneFile::fromBuffer(rawFile(chain(octree::kMaxDepth + 1), {0, 1}), "raw.rsb");
+    ASSERT_TRUE(deep);
+    EXPECT_EQ(traceSome(*deep, 500), 0u);
+    auto noRoot = sceneio::SceneFile::fromBuffer(rawFile({}, {}), "raw.rsb");
+    ASSERT_FALSE(noRoot);
+    EXPECT_NE(noRoot.error().message.find("no root"), std::string::npos);
+}
+
+// Every byte of the cells and references of a compiled mesh flipped in turn: refused, or
+// traced safely.
+TEST(OctreeFile, EveryByteFlipInTheOctreeIsRefusedOrTracedSafely) {
+    scene::Group g = test::tessellatedSphere(6, 10, glm::vec3(0), 1.0f);
+    g.spheres.push_back({glm::vec3(0.2f), 0.3f, 0});
+    sceneio::SceneFile file = test::compileGroup(g);
+    const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
+    ASSERT_TRUE(o.built());
+    ASSERT_GT(o.cells()->size(), 8u);
+    std::vector<uint8_t> bytes(file.bytes().begin(), file.bytes().end());
+    auto offset = [&](const void* p) {
+        return size_t(static_cast<const uint8_t*>(p) - file.bytes().data());
+    };
+    std::vector<std::pair<size_t, size_t>> ranges = {
+        {offset(o.cells()->Data()), o.cells()->size() * sizeof(fb::OctreeCell)},
+        {offset(o.refs()->Data()), o.refs()->size() * 4},
+        {offset(o.bounds_min()), 24}};
+    size_t refused = 0, traced = 0;
+    for (auto [start, length] : ranges)
+        for (size_t i = start; i < start + length; ++i) {
+            std::vector<uint8_t> flipped = bytes;
+            flipped[i] ^= 0xFF;
+            auto mutant = sceneio::SceneFile::fromBuffer(std::move(flipped), "mutant.rsb");
+            if (!mutant) {
+                EXPECT_FALSE(mutant.error().message.empty());
+                ++refused;
+                continue;
+            }
+            traceSome(*mutant, 20);
+            ++traced;
+        }
+    EXPECT_GT(refused, 0u) << "flipped bounds";
+    EXPECT_GT(traced, 0u);
+}
+
+TEST(OctreeFile, StatisticsDescribeTheTree) {
+    sceneio::SceneFile file =
+        test::compileGroup(test::tessellatedSphere(64, 128, glm::vec3(0), 1.0f));
+    auto stats = sceneio::octreeStats(file.root());
+    ASSERT_EQ(stats.size(), 1u);
+    const sceneio::OctreeStats& s = stats[0];
+    EXPECT_TRUE(s.built);
+    EXPECT_TRUE(s.depthChosen);
+    EXPECT_EQ(s.maxDepth, octree::kMaxDepth);
+    EXPECT_GT(s.depth, 3u);
+    EXPECT_EQ(s.triangles, 64u * 128u * 2u - 2u * 128u);
+    EXPECT_EQ(s.innerCells + s.leaves, s.cells);
+    EXPECT_GE(s.refsPerPrimitive, 1.0);
+    EXPECT_LT(s.bytesPerTriangle, 48.0) << [&] {
+        std::ostringstream o;
+        sceneio::printOctreeStats(file.root(), o);
+        return o.str();
+    }();
+    std::ostringstream text;
+    sceneio::printOctreeStats(file.root(), text);
+    EXPECT_NE(text.str().find("depth: " + std::to_string(s.depth) + " (chosen by cost, cap 16)"),
+              std::string::npos)
+        << text.str();
+    EXPECT_NE(text.str().find("per triangle"), std::string::npos);
+}
+
+std::string triangles(int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) {
+        float x = float(i % 10), y = float(i / 10);
+        s += "TRIANGLE s <" + std::to_string(x) + "," + std::to_string(y) + ",0> <" +
+             std::to_string(x + 1) + "," + std::to_string(y) + ",0> <" + std::to_string(x) + "," +
+             std::to_string(y + 1) + ",1>\n";
+    }
+    return s;
+}
+
+// Whether the scene model says that the script gave DEPTH (issue 8 asks for the field).
+template <class S> constexpr bool kModelKnowsDepth = requires(const S& s) {
+    s.octreeDepthGiven;
+};
+
+TEST(OctreeFile, MinObjectsAndDepthComeFromTheScript) {
+    std::string head = "NEWSURFACE s\n" + triangles(60);
+    std::string errors;
+    auto chosen = test::compile(head + "STARTRENDER\n", &errors);
+    ASSERT_TRUE(chosen) << errors;
+    const fb::Octree& c = *test::sceneOf(*chosen).groups()->Get(0)->octree();
+    EXPECT_TRUE(c.built());
+    auto few = test::compile(head + "STARTRENDER MINOBJECTS 60\n", &errors);
+    ASSERT_TRUE(few) << errors;
+    EXPECT_FALSE(test::sceneOf(*few).groups()->Get(0)->octree()->built());
+    if constexpr (!kModelKnowsDepth<scene::Scene>) {
+        GTEST_SKIP() << "scene::Scene has no octreeDepthGiven yet: DEPTH cannot be told from its "
+                        "default, and every scene gets the depth the compiler chooses";
+    } else {
+        EXPECT_TRUE(c.depth_chosen());
+        EXPECT_EQ(c.max_depth(), octree::kMaxDepth);
+        auto capped = test::compile(head + "STARTRENDER DEPTH 1\n", &errors);
+        ASSERT_TRUE(capped) << errors;
+        const fb::Octree& d = *test::sceneOf(*capped).groups()->Get(0)->octree();
+        EXPECT_FALSE(d.depth_chosen());
+        EXPECT_EQ(d.max_depth(), 1u);
+        EXPECT_LE(d.depth(), 1u);
+    }
+}
+
+} // namespace
+} // namespace rs
