@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
     int job = -1;
     unsigned threads = 0;
     bool list = false, quiet = false, stats = false;
+    uint64_t seed = 0;
+    uint32_t antialias = 0, softShadow = 0, reference = 0;
+    std::string compare, sampleMap;
     app.add_option("scene", input, "The scene file to render")->required();
     app.add_option("-C,--directory", directory, "Write SAVEPIC pictures relative to this directory (default: .)");
     app.add_option("--job", job, "Render only this job (see --list)")->check(CLI::NonNegativeNumber);
@@ -22,6 +25,12 @@ int main(int argc, char** argv) {
     app.add_option("--threads", threads, "Render with this many threads (default: every core)")->check(CLI::PositiveNumber);
     app.add_flag("-q,--quiet", quiet, "No progress line");
     app.add_flag("--stats", stats, "Print rays traced by kind, time and rays per second on stderr");
+    app.add_option("--seed", seed, "Key every random number (RANDJIT, references) with this seed (default 0)");
+    app.add_option("--antialias", antialias, "Render with this ANTIALIAS instead of the job's (1..8)")->check(CLI::Range(1, 8));
+    app.add_option("--softshadow", softShadow, "Render with this DISTRIB SOFTSHADOW instead of the job's (1..8)")->check(CLI::Range(1, 8));
+    app.add_option("--reference", reference, "Render a converged reference: N×N jittered samples in every pixel, each with its own lens and light point")->check(CLI::Range(1, 64));
+    app.add_option("--compare", compare, "After rendering, print RMSE, PSNR and the largest error against this picture");
+    app.add_option("--sample-map", sampleMap, "Write a picture of which pixels were supersampled (white) to this file; needs --job or a single job");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -44,9 +53,9 @@ int main(int argc, char** argv) {
         std::cerr << "rsrun: error: there is no job " << job << " (the file has " << jobs << ")\n";
         return 2;
     }
-    if (!output.empty() && job < 0) {
+    if ((!output.empty() || !sampleMap.empty() || !compare.empty()) && job < 0) {
         if (jobs != 1) {
-            std::cerr << "rsrun: error: -o needs --job N: the file has " << jobs << " jobs\n";
+            std::cerr << "rsrun: error: -o, --compare and --sample-map need --job N: the file has " << jobs << " jobs\n";
             return 2;
         }
         job = 0;
@@ -58,13 +67,38 @@ int main(int argc, char** argv) {
         rs::render::RenderOptions options;
         options.threads = threads;
         options.progress = [&progress](double f) { progress.update(f); };
+        options.seed = seed;
+        options.antialias = antialias;
+        options.softShadow = softShadow;
+        options.referenceSide = reference;
+        std::vector<uint8_t> map;
+        if (!sampleMap.empty()) options.sampleMap = &map;
         rs::render::RenderStats s;
-        auto done = output.empty() ? rs::render::renderToOutputs(root, index, directory, options, &s)
-                                   : rs::render::renderToFile(root, index, output, options, &s);
+        rs::Image image;
+        auto done = output.empty() ? rs::render::renderToOutputs(root, index, directory, options, &s, &image)
+                                   : rs::render::renderToFile(root, index, output, options, &s, &image);
         progress.finish();
         if (!done) {
             std::cerr << "rsrun: error: job " << index << ": " << done.error().message << '\n';
             status = 1;
+            return;
+        }
+        if (!sampleMap.empty()) {
+            const rs::fb::Job& j = *root.jobs()->Get(index);
+            auto written = rs::render::writeSampleMap(map, j.width(), j.height(), sampleMap);
+            if (!written) {
+                std::cerr << "rsrun: error: " << written.error().message << '\n';
+                status = 1;
+            }
+        }
+        if (!compare.empty()) {
+            auto line = rs::render::compareWithFile(image, compare);
+            if (!line) {
+                std::cerr << "rsrun: error: --compare: " << line.error().message << '\n';
+                status = 1;
+            } else {
+                std::cout << "job " << index << ": " << *line << '\n';
+            }
         }
         if (stats) {
             std::cerr << "job " << index << ": ";

@@ -19,6 +19,10 @@ class Camera {
 
     // The ray through camera coordinate (x, y): x to the right, y upwards from the bottom row.
     Ray ray(double x, double y) const;
+    // The same ray from a point of a square lens (spec 4.4): the eye moves by
+    // aperture·(a·I + b·J) with (a, b) in [−1, 1]², and the ray still meets the unit ray at
+    // `focalDistance`, so points on that sphere around the eye stay sharp.
+    Ray lensRay(double x, double y, double a, double b, double aperture, double focalDistance) const;
     // The same for output pixel (column, row), row 0 at the top.
     Ray pixelRay(uint32_t column, uint32_t row) const {
         return ray(column, static_cast<double>(height_) - 1.0 - row);
@@ -27,6 +31,7 @@ class Camera {
   private:
     glm::dvec3 eye_;
     glm::dvec3 corner_, stepX_, stepY_;
+    glm::dvec3 frameI_, frameJ_; // unit: I to the picture's left, J up
     uint32_t height_;
 };
 

@@ -58,24 +58,49 @@ void listJobs(const fb::SceneFile& file, std::ostream& out) {
 }
 
 Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job, const std::string& directory,
-                               const RenderOptions& options, RenderStats* stats) {
+                               const RenderOptions& options, RenderStats* stats, Image* rendered) {
     const fb::Job& j = *file.jobs()->Get(job);
     Image image = renderJob(file, job, options, stats);
-    if (!j.outputs()) return {};
-    for (const fb::Output* o : *j.outputs()) {
-        auto written = writeImage(joinPath(directory, o->name()->str()), image, toImageFormat(o->format()));
-        if (!written) return written;
-    }
+    if (j.outputs())
+        for (const fb::Output* o : *j.outputs()) {
+            auto written = writeImage(joinPath(directory, o->name()->str()), image, toImageFormat(o->format()));
+            if (!written) return written;
+        }
+    if (rendered) *rendered = std::move(image);
     return {};
 }
 
 Expected<void> renderToFile(const fb::SceneFile& file, uint32_t job, const std::string& path,
-                            const RenderOptions& options, RenderStats* stats) {
+                            const RenderOptions& options, RenderStats* stats, Image* rendered) {
     auto format = formatFromExtension(path);
     if (!format)
         return makeError("cannot tell the picture format of '" + path +
                          "' from its extension (use .png, .tga, .iff or .jpg)");
     Image image = renderJob(file, job, options, stats);
+    auto written = writeImage(path, image, *format);
+    if (rendered) *rendered = std::move(image);
+    return written;
+}
+
+Expected<std::string> compareWithFile(const Image& rendered, const std::string& referencePath) {
+    auto reference = readImage(referencePath);
+    if (!reference) return reference.error();
+    auto difference = compareImages(rendered, *reference);
+    if (!difference) return makeError(referencePath + ": " + difference.error().message);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "RMSE %.4f (%.6f on 0..1), PSNR %.2f dB, largest error %d at (%u, %u)",
+                  difference->rmse, difference->rmseUnit, difference->psnr, difference->maxError,
+                  difference->maxErrorX, difference->maxErrorY);
+    return std::string(buf);
+}
+
+Expected<void> writeSampleMap(const std::vector<uint8_t>& map, uint32_t width, uint32_t height,
+                              const std::string& path) {
+    auto format = formatFromExtension(path);
+    if (!format) return makeError("cannot tell the picture format of '" + path + "' from its extension");
+    Image image = Image::blank(width, height, 3);
+    for (size_t i = 0; i < map.size() && i < size_t{width} * height; ++i)
+        if (map[i]) image.pixels[i * 3] = image.pixels[i * 3 + 1] = image.pixels[i * 3 + 2] = 255;
     return writeImage(path, image, *format);
 }
 
@@ -84,9 +109,10 @@ void printStats(const RenderStats& s, std::ostream& out) {
     uint64_t total = r.primary + r.shadow + r.reflected + r.refracted;
     char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "pixels %llu, rays %llu (primary %llu, shadow %llu, reflected %llu, refracted "
-                  "%llu)\ntime %s, %.3g rays/s, %.1f node visits and %.1f primitive tests per ray\n",
-                  (unsigned long long)s.pixels, (unsigned long long)total,
+                  "pixels %llu (%llu supersampled), rays %llu (primary %llu, shadow %llu, reflected "
+                  "%llu, refracted %llu)\ntime %s, %.3g rays/s, %.1f node visits and %.1f primitive "
+                  "tests per ray\n",
+                  (unsigned long long)s.pixels, (unsigned long long)s.supersampled, (unsigned long long)total,
                   (unsigned long long)r.primary, (unsigned long long)r.shadow,
                   (unsigned long long)r.reflected, (unsigned long long)r.refracted,
                   formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,

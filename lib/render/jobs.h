@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/expected.h"
+#include "image/compare.h"
 #include "image/image.h"
 #include "render/renderer.h"
 
@@ -18,13 +19,24 @@ ImageFormat toImageFormat(fb::PictureFormat format);
 // outputs.
 void listJobs(const fb::SceneFile& file, std::ostream& out);
 
-// Renders `job` and writes it to each of its SAVEPIC outputs, relative to `directory`.
+// Renders `job` and writes it to each of its SAVEPIC outputs, relative to `directory`. The
+// picture is also left in `rendered` when given.
 Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job, const std::string& directory,
-                               const RenderOptions& options, RenderStats* stats);
+                               const RenderOptions& options, RenderStats* stats,
+                               Image* rendered = nullptr);
 
 // Renders `job` to `path`, in the format its extension names.
 Expected<void> renderToFile(const fb::SceneFile& file, uint32_t job, const std::string& path,
-                            const RenderOptions& options, RenderStats* stats);
+                            const RenderOptions& options, RenderStats* stats,
+                            Image* rendered = nullptr);
+
+// Compares a render with a reference picture file: one line with RMSE, PSNR and the largest
+// error (rsrun --compare).
+Expected<std::string> compareWithFile(const Image& rendered, const std::string& referencePath);
+
+// Writes which pixels were supersampled as a picture: white where they were (rsrun --sample-map).
+Expected<void> writeSampleMap(const std::vector<uint8_t>& map, uint32_t width, uint32_t height,
+                              const std::string& path);
 
 // Rays by kind, time and rays per second, for --stats.
 void printStats(const RenderStats& stats, std::ostream& out);

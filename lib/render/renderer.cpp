@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -10,8 +11,26 @@
 #include <tbb/task_arena.h>
 
 #include "render/camera.h"
+#include "render/sampling.h"
 
 namespace rs::render {
+
+namespace {
+
+// The contrast test of spec 4.2 on the 5-pixel cross around (x, y) of the first pass: in any
+// channel, (max − min)/(max + min) above that channel's threshold.
+bool highContrast(const Image& first, uint32_t x, uint32_t y, const glm::vec3& threshold) {
+    const uint8_t* cross[5] = {first.pixel(x, y), first.pixel(x - 1, y), first.pixel(x + 1, y),
+                               first.pixel(x, y - 1), first.pixel(x, y + 1)};
+    for (int c = 0; c < 3; ++c) {
+        int lo = 255, hi = 0;
+        for (const uint8_t* p : cross) lo = std::min<int>(lo, p[c]), hi = std::max<int>(hi, p[c]);
+        if (hi + lo > 0 && float(hi - lo) / float(hi + lo) > threshold[c]) return true;
+    }
+    return false;
+}
+
+} // namespace
 
 Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOptions& options,
                 RenderStats* stats) {
@@ -22,40 +41,139 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     Camera camera(glm::dvec3(toGlm(*cam.position())), glm::dvec3(toGlm(*cam.viewpoint())),
                   glm::dvec3(toGlm(*cam.viewup())), cam.fov_x(), cam.fov_y(), job.width(),
                   job.height());
-    Shader shader(file, scene, job);
+    const bool reference = options.referenceSide > 0;
+    const uint32_t n = reference ? options.referenceSide
+                                 : options.antialias > 0 ? options.antialias : job.antialias()->samples();
+    LightSampling lightSampling;
+    lightSampling.side = options.softShadow > 0 ? options.softShadow : job.distrib_softshadow();
+    lightSampling.jitter = job.world()->random_jitter();
+    lightSampling.seed = options.seed;
+    lightSampling.referenceSide = options.referenceSide;
+    Shader shader(file, scene, job, lightSampling);
+
+    // Depth of field needs the sub-rays of antialiasing (spec 4.4); a reference always has them.
+    const double aperture = cam.aperture();
+    const bool lens = aperture > 0.0 && (n > 1 || reference);
+    const bool jitter = job.world()->random_jitter() || reference;
 
     // Pixels outside the render box keep the backdrop (or black).
     Image image = Image::blank(job.width(), job.height(), 3);
     for (uint32_t row = 0; row < job.height(); ++row)
-        for (uint32_t x = 0; x < job.width(); ++x) toBytes(shader.backdropAt({x, row}), image.pixel(x, row));
+        for (uint32_t x = 0; x < job.width(); ++x) toBytes(shader.backdropAt({x, row, 0}), image.pixel(x, row));
+
     const uint32_t top = job.box_top(), bottom = job.box_bottom();
     const uint32_t left = job.box_left(), right = job.box_right();
     const uint32_t rows = bottom - top + 1;
+    const bool supersampling = n > 1;
+    const bool everyPixel = reference || lens;
     std::atomic<uint32_t> rowsDone{0};
-    tbb::enumerable_thread_specific<RayCounts> counts;
-
-    auto renderRows = [&](const tbb::blocked_range<uint32_t>& range) {
-        RayCounts& local = counts.local();
-        for (uint32_t row = range.begin(); row != range.end(); ++row) {
-            for (uint32_t x = left; x <= right; ++x) {
-                Color c = shader.primary(camera.pixelRay(x, row), {x, row}, local);
-                toBytes(c, image.pixel(x, row));
-            }
-            uint32_t done = ++rowsDone;
-            if (options.progress && (done == rows || done % std::max(1u, rows / 200) == 0))
-                options.progress(double(done) / rows);
-        }
+    const uint32_t progressRows = supersampling && !everyPixel ? 2 * rows : rows;
+    auto rowFinished = [&] {
+        uint32_t done = ++rowsDone;
+        if (options.progress && (done == progressRows || done % std::max(1u, progressRows / 200) == 0))
+            options.progress(double(done) / progressRows);
     };
+    tbb::enumerable_thread_specific<RayCounts> counts;
     tbb::task_arena arena(options.threads > 0 ? static_cast<int>(options.threads)
                                               : tbb::task_arena::automatic);
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<uint32_t>(top, bottom + 1, 1), renderRows);
-    });
+    auto forRows = [&](auto&& body) {
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<uint32_t>(top, bottom + 1, 1), [&](const auto& range) {
+                RayCounts& local = counts.local();
+                for (uint32_t row = range.begin(); row != range.end(); ++row) {
+                    body(row, local);
+                    rowFinished();
+                }
+            });
+        });
+    };
 
+    // First pass: one ray through each pixel's integer coordinate.
+    if (!everyPixel) {
+        forRows([&](uint32_t row, RayCounts& local) {
+            for (uint32_t x = left; x <= right; ++x) {
+                Color c = shader.primary(camera.pixelRay(x, row), {x, row, 0}, local);
+                toBytes(c, image.pixel(x, row));
+            }
+        });
+    }
+
+    // Which pixels get n×n sub-rays (spec 4.2): the box's first and last rows and columns, and
+    // every pixel whose cross has high contrast together with its four neighbours. The test
+    // reads the first pass only, so the choice does not depend on the order of work.
+    std::vector<uint8_t> marked(size_t{job.width()} * job.height(), 0);
+    auto mark = [&](uint32_t x, uint32_t y) {
+        if (x >= left && x <= right && y >= top && y <= bottom) marked[size_t{y} * job.width() + x] = 1;
+    };
+    if (supersampling) {
+        if (everyPixel) {
+            for (uint32_t y = top; y <= bottom; ++y)
+                for (uint32_t x = left; x <= right; ++x) mark(x, y);
+        } else {
+            const glm::vec3 threshold = toGlm(*job.antialias()->contrast());
+            for (uint32_t y = top; y <= bottom; ++y)
+                for (uint32_t x = left; x <= right; ++x) {
+                    bool edge = y == top || y == bottom || x == left || x == right;
+                    if (edge) {
+                        mark(x, y);
+                    } else if (highContrast(image, x, y, threshold)) {
+                        mark(x, y), mark(x - 1, y), mark(x + 1, y), mark(x, y - 1), mark(x, y + 1);
+                    }
+                }
+        }
+    }
+
+    if (supersampling) {
+        // Sub-rays at the centres of an n×n grid of width W around the pixel, weighted by a
+        // gaussian (σ = 1 pixel) normalised to 1. The original placed them at the cells'
+        // corners while weighting them as if centred; we centre them (docs/compatibility.md).
+        const double width = job.antialias()->filter_width();
+        std::vector<double> offsets(n), weights(size_t{n} * n);
+        double total = 0.0;
+        for (uint32_t i = 0; i < n; ++i) offsets[i] = -width / 2 + (i + 0.5) * width / n;
+        for (uint32_t j = 0; j < n; ++j)
+            for (uint32_t i = 0; i < n; ++i) {
+                double w = std::exp(-0.5 * (offsets[i] * offsets[i] + offsets[j] * offsets[j]));
+                weights[size_t{j} * n + i] = w;
+                total += w;
+            }
+        for (double& w : weights) w /= total;
+        const uint32_t cells = n * n;
+        forRows([&](uint32_t row, RayCounts& local) {
+            for (uint32_t x = left; x <= right; ++x) {
+                if (!marked[size_t{row} * job.width() + x]) continue;
+                glm::dvec3 sum(0.0);
+                double cy = double(job.height()) - 1.0 - row;
+                for (uint32_t j = 0; j < n; ++j)
+                    for (uint32_t i = 0; i < n; ++i) {
+                        uint32_t s = j * n + i;
+                        double px = x + offsets[i], py = cy + offsets[j];
+                        Ray ray;
+                        if (lens) {
+                            // Each sub-ray looks through its own cell of the lens, shuffled so
+                            // lens and pixel positions do not correlate.
+                            uint32_t cell = shuffledCell(s, cells, jitter ? options.seed : 0, x, row,
+                                                         SampleUse::LensCell);
+                            float u = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensX) : 0.5f;
+                            float v = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensY) : 0.5f;
+                            double a = 2.0 * ((cell % n) + u) / n - 1.0, b = 2.0 * ((cell / n) + v) / n - 1.0;
+                            ray = camera.lensRay(px, py, a, b, aperture, cam.focal_distance());
+                        } else {
+                            ray = camera.ray(px, py);
+                        }
+                        sum += weights[s] * glm::dvec3(shader.primary(ray, {x, row, s}, local));
+                    }
+                toBytes(Color(sum), image.pixel(x, row));
+            }
+        });
+    }
+
+    if (options.sampleMap) *options.sampleMap = marked;
     if (stats) {
         *stats = RenderStats{};
         for (const RayCounts& c : counts) stats->rays += c;
         stats->pixels = uint64_t{rows} * (right - left + 1);
+        stats->supersampled = static_cast<uint64_t>(std::count(marked.begin(), marked.end(), 1));
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }

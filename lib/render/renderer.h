@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "image/image.h"
 #include "render/shading.h"
@@ -17,12 +18,23 @@ struct RenderOptions {
     // Called with the fraction done (0..1), from whichever thread finished a row; at most a
     // few hundred times per render.
     std::function<void(double)> progress;
+    // Keys every random number (rsrun --seed).
+    uint64_t seed = 0;
+    // Override the job's ANTIALIAS and DISTRIB SOFTSHADOW (0: the job's own).
+    uint32_t antialias = 0;
+    uint32_t softShadow = 0;
+    // A converged reference (rsrun --reference N): every pixel with N×N jittered samples, each
+    // with its own point of the lens (when APERTURE > 0) and of every area light. 0 = off.
+    uint32_t referenceSide = 0;
+    // When given, receives one byte per pixel: 1 where the pixel was supersampled.
+    std::vector<uint8_t>* sampleMap = nullptr;
 };
 
 struct RenderStats {
     RayCounts rays;
     double seconds = 0.0;
     uint64_t pixels = 0;
+    uint64_t supersampled = 0; // pixels that got ANTIALIAS's n×n sub-rays
 };
 
 // The job's picture at its full resolution; pixels outside the render box are black.

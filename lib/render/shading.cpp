@@ -1,5 +1,7 @@
 #include "render/shading.h"
 
+#include "render/sampling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -57,6 +59,7 @@ Light unpack(const fb::Light& l) {
     out.kind = l.kind();
     out.position = toGlm(*l.position());
     out.color = toGlm(*l.color());
+    out.size = l.size();
     out.shadow = l.shadow();
     out.falloff = l.falloff();
     glm::vec3 axis = toGlm(*l.lookpoint()) - out.position;
@@ -91,10 +94,22 @@ RayCounts& RayCounts::operator+=(const RayCounts& o) {
     return *this;
 }
 
-Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job)
-    : geometry_(scene), width_(job.width()), height_(job.height()), quick_(job.quick()) {
+Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job,
+               const LightSampling& lightSampling)
+    : geometry_(scene), width_(job.width()), height_(job.height()), lightSampling_(lightSampling),
+      quick_(job.quick()) {
     if (scene.surfaces())
         for (const fb::Surface* s : *scene.surfaces()) surfaces_.push_back(unpack(file, *s));
+    // A surface blocks light for certain unless it is transparent or a brush or texture could
+    // make it so somewhere.
+    for (const Surface& s : surfaces_) {
+        bool filterBrush = std::any_of(s.brushes.begin(), s.brushes.end(), [](const SurfaceBrush& b) {
+            return b.mapping.type == texture::BrushType::Filter;
+        });
+        bool opaque = !anyAbove(s.material.transpar, kEpsilon) && !filterBrush && s.textures.empty();
+        opaque_.push_back(opaque ? 1 : 0);
+        anyTransparent_ = anyTransparent_ || !opaque;
+    }
     if (scene.lights())
         for (auto it = scene.lights()->rbegin(); it != scene.lights()->rend(); ++it)
             lights_.push_back(unpack(**it));
@@ -184,8 +199,12 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
                           PrimitiveId exclude, Color light, RayCounts& counts) const {
     Ray ray{from, toLight};
     float tMin = 0.0f;
+    // Any opaque blocker ends it, and the octree can stop at the first one it meets.
+    ++counts.shadow;
+    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace)) return Color(0.0f);
+    if (!anyTransparent_) return light;
     // Each transparent surface on the way filters the light (a transparent sphere filters
-    // it twice, once per crossing); the first opaque one blocks it.
+    // it twice, once per crossing).
     while (true) {
         ++counts.shadow;
         Hit hit;
@@ -198,6 +217,57 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
         if (!anyAbove(light, kEpsilon)) return Color(0.0f);
         tMin = hit.t + offsetDistance(ray.origin, hit.t, sp.position);
     }
+}
+
+Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
+                            const glm::vec3& g, const glm::vec3& t, Color colour, bool shadowed,
+                            float offset, PrimitiveId self, const PixelPosition& pixel,
+                            RayCounts& counts) const {
+    const LightSampling& ls = lightSampling_;
+    // A light with a size casts soft shadows: its disk, facing the hit point, is sampled on a
+    // stratified side×side grid (the intended grid; the original's collapsed to one row).
+    uint32_t side = ls.referenceSide > 0 ? 1 : ls.side;
+    bool area = shadowed && light.size > 0.0f && (side > 1 || ls.referenceSide > 0);
+    uint32_t samples = area ? side * side : 1;
+    glm::vec3 u(0.0f), v(0.0f);
+    if (area) {
+        // Two unit vectors perpendicular to the light-to-hit direction.
+        glm::vec3 helper = std::abs(t.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        u = glm::normalize(glm::cross(t, helper));
+        v = glm::cross(t, u);
+    }
+    Color sum(0.0f);
+    for (uint32_t k = 0; k < samples; ++k) {
+        glm::vec3 position = light.position;
+        if (area) {
+            uint32_t n = side, cell = k;
+            if (ls.referenceSide > 0) {
+                n = ls.referenceSide;
+                cell = shuffledCell(pixel.sample, n * n, ls.seed, pixel.column, pixel.row, SampleUse::LightCell);
+            }
+            bool jitter = ls.jitter || ls.referenceSide > 0;
+            float a = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k, lightIndex, SampleUse::LightX) : 0.5f;
+            float b = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k, lightIndex, SampleUse::LightY) : 0.5f;
+            glm::vec2 q = diskPoint(cell % n, cell / n, n, a, b);
+            position += light.size * (q.x * u + q.y * v);
+        }
+        glm::vec3 fromLight = h - position;
+        float dist = glm::length(fromLight);
+        if (!(dist > 0.0f)) continue;
+        Color lc = colour;
+        if (light.falloff > kEpsilon) {
+            float f = 1.0f - dist / light.falloff;
+            if (f <= 0.0f) continue;
+            lc *= f;
+        }
+        if (shadowed) {
+            glm::vec3 toLight = -fromLight / dist;
+            glm::vec3 side = glm::dot(toLight, g) >= 0.0f ? g : -g;
+            lc = transmitted(h + offset * side, toLight, dist, self, lc, counts);
+        }
+        sum += lc;
+    }
+    return sum / static_cast<float>(samples);
 }
 
 Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const {
@@ -221,7 +291,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
     }
     const float offset = offsetDistance(ray.origin, hit.t, h);
 
-    for (const Light& light : lights_) {
+    for (uint32_t lightIndex = 0; lightIndex < lights_.size(); ++lightIndex) {
+        const Light& light = lights_[lightIndex];
         glm::vec3 fromLight = h - light.position;
         float dist = glm::length(fromLight);
         if (!(dist > 0.0f)) continue;
@@ -243,16 +314,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         } else if (light.kind == fb::LightKind::Directional) {
             if (glm::dot(t, light.direction) <= 0.0f) continue;
         }
-        if (light.falloff > kEpsilon) {
-            float f = 1.0f - dist / light.falloff;
-            if (f <= 0.0f) continue;
-            lc *= f;
-        }
-        if (light.shadow && !quick_ && !s.bright) {
-            glm::vec3 toLight = -t;
-            glm::vec3 side = glm::dot(toLight, g) >= 0.0f ? g : -g;
-            lc = transmitted(h + offset * side, toLight, dist, hit.primitive, lc, counts);
-        }
+        bool shadowed = light.shadow && !quick_ && !s.bright;
+        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path.pixel, counts);
         if (!anyAbove(lc, kEpsilon)) continue;
 
         float cosine = s.bright ? 1.0f : -glm::dot(ld, n);

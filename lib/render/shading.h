@@ -44,6 +44,7 @@ struct Light {
     fb::LightKind kind;
     glm::vec3 position;
     Color color;
+    float size; // radius of the light's disk, for soft shadows
     bool shadow;
     float falloff;
     glm::vec3 spotAxis; // unit, from the light to its look point
@@ -62,9 +63,21 @@ struct World {
     texture::BrushImageView reflectionMap; // empty when there is none
 };
 
-// Where a primary ray's pixel is, for the backdrop that shows through transparent objects.
+// Which primary sample a ray belongs to: its pixel (also for the backdrop that shows through
+// transparent objects) and its sub-sample, which key its random numbers.
 struct PixelPosition {
     uint32_t column = 0, row = 0;
+    uint32_t sample = 0;
+};
+
+// How the shader samples area lights.
+struct LightSampling {
+    uint32_t side = 1;       // DISTRIB SOFTSHADOW: side×side shadow rays per light
+    bool jitter = false;     // RANDJIT: a random point in each cell instead of its centre
+    uint64_t seed = 0;
+    // Reference renders: one shadow ray per light and primary sample, in a shuffled cell of a
+    // referenceSide×referenceSide grid, jittered. 0 = off.
+    uint32_t referenceSide = 0;
 };
 
 // Rays traced, by kind.
@@ -77,7 +90,8 @@ struct RayCounts {
 // Everything one render job shades with; shared read-only by all threads.
 class Shader {
   public:
-    Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job);
+    Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job,
+           const LightSampling& lightSampling);
 
     // The colour seen along a primary ray through `pixel`.
     Color primary(const Ray& ray, PixelPosition pixel, RayCounts& counts) const;
@@ -108,14 +122,22 @@ class Shader {
     // filtered by every transparent surface in between; zero when something opaque blocks it.
     Color transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
                       PrimitiveId exclude, Color light, RayCounts& counts) const;
+    // The light's colour reaching `h`, averaged over its area's samples: fall-off, then
+    // shadows (when the light casts them here) towards each sample point.
+    Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h, const glm::vec3& g,
+                        const glm::vec3& t, Color colour, bool shadowed, float offset,
+                        PrimitiveId self, const PixelPosition& pixel, RayCounts& counts) const;
     Color fogHit(const Ray& ray, float distance, const Color& c) const;
     Color fogMiss(const Ray& ray, const Color& c) const;
 
     SceneGeometry geometry_;
     std::vector<Surface> surfaces_;
+    std::vector<uint8_t> opaque_; // per surface: 1 where nothing can make it transparent
+    bool anyTransparent_ = false;
     uint32_t width_, height_;
     std::vector<Light> lights_; // newest first, the order RayStorm evaluates them in
     World world_;
+    LightSampling lightSampling_;
     bool quick_;
 };
 

@@ -446,7 +446,6 @@ struct CommandTable {
         add("ANTIALIAS", "SAMPLES/N/A,WIDTH,CONTRAST", [](B& b, const C& c) -> Reply {
             int64_t n = c.integer("SAMPLES", 1);
             if (n < 1 || n > 8) fail("SAMPLES must be 1..8", err::kAntialias, c.item("SAMPLES"));
-            if (n > 1) fail("ANTIALIAS above 1 (adaptive supersampling) is not supported yet", 0, c.item("SAMPLES"));
             Antialias a = b.settings_.antialias;
             a.samples = static_cast<uint32_t>(n);
             a.filterWidth = c.real("WIDTH", a.filterWidth);
@@ -460,7 +459,6 @@ struct CommandTable {
             if (s < 1 || s > 8) fail("SAMPLES must be 1..8", err::kDistrib, c.item("SAMPLES"));
             if (ss < 1 || ss > 8) fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
             if (s > 1) fail("DISTRIB SAMPLES above 1 (motion blur) is not supported yet", 0, c.item("SAMPLES"));
-            if (ss > 1) fail("DISTRIB SOFTSHADOW above 1 (soft shadows) is not supported yet", 0, c.item("SOFTSHADOW"));
             b.settings_.distribSamples = static_cast<uint32_t>(s);
             b.settings_.distribSoftShadow = static_cast<uint32_t>(ss);
             return {};
@@ -493,6 +491,7 @@ struct CommandTable {
                 job.quick = c.flag("QUICK");
                 // DEPTH, MINOBJECTS and HYPERSTEP persist to later renders (spec 1.3).
                 b.octreeDepth_ = static_cast<uint32_t>(depth);
+                if (c.has("DEPTH")) b.octreeDepthGiven_ = true;
                 b.minObjects_ = static_cast<uint32_t>(minObjects);
                 b.hyperstep_ = hyperstep;
                 job.hyperstep = hyperstep;
@@ -798,6 +797,7 @@ void SceneBuilder::resetAll() {
     currentSurface_.reset();
     settings_ = Job{};
     octreeDepth_ = 3;
+    octreeDepthGiven_ = false;
     minObjects_ = 3;
     hyperstep_ = 0.1f;
     brushPath_.clear();
@@ -807,11 +807,13 @@ void SceneBuilder::resetAll() {
 }
 
 uint32_t SceneBuilder::snapshot() {
-    bool sameOctree = lastSnapshot_ && program_.scenes[*lastSnapshot_].octreeDepth == octreeDepth_ &&
-                      program_.scenes[*lastSnapshot_].minObjects == minObjects_;
+    const Scene* last = lastSnapshot_ ? &program_.scenes[*lastSnapshot_] : nullptr;
+    bool sameOctree = last && last->octreeDepth == octreeDepth_ &&
+                      last->octreeDepthGiven == octreeDepthGiven_ && last->minObjects == minObjects_;
     if (!sceneChanged_ && sameOctree) return *lastSnapshot_;
     Scene s = scene_;
     s.octreeDepth = octreeDepth_;
+    s.octreeDepthGiven = octreeDepthGiven_;
     s.minObjects = minObjects_;
     program_.scenes.push_back(std::move(s));
     lastSnapshot_ = static_cast<uint32_t>(program_.scenes.size() - 1);

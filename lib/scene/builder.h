@@ -53,6 +53,7 @@ class SceneBuilder : public CommandHost {
 
     Job settings_; // camera, world, resolution, antialias, distrib of the next render
     uint32_t octreeDepth_ = 3;
+    bool octreeDepthGiven_ = false; // DEPTH was given; it persists like DEPTH itself
     uint32_t minObjects_ = 3;
     float hyperstep_ = 0.1f;
     std::vector<std::string> brushPath_, texturePath_, objectPath_;

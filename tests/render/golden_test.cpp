@@ -40,7 +40,8 @@ TEST_P(Golden, SceneMatchesItsReferencePicture) {
     EXPECT_LE(diff->maxError, 8) << describe(*diff);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Golden, ::testing::Values("simple", "glass", "spotlights", "fog"));
+INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
+                         ::testing::Values("simple", "glass", "spotlights", "fog", "softshadow", "dof"));
 
 TEST(Golden, EveryOwnSceneHasAReference) {
     for (const auto& e : fs::directory_iterator(std::string(RS_SOURCE_DIR) + "/scenes")) {
