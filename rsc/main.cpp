@@ -23,7 +23,7 @@ std::string defaultOutput(const std::string& input) {
 int main(int argc, char** argv) {
     CLI::App app{"rsc: compile a RayStorm scene script (.ray) into a scene file (.rsb)"};
     app.set_version_flag("--version", std::string("rsc ") + RS_VERSION_STRING);
-    std::string input, output, dialect = "auto";
+    std::string input, output, dialect = "auto", depfile;
     bool commands = false, quiet = false;
     app.add_option("script", input, "The scene script to compile")->required();
     app.add_option("-o,--output", output, "The scene file to write (default: the script's name with .rsb, in the current directory)");
@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"auto", "rexx", "plain"}));
     app.add_flag("--commands", commands, "Print the command stream the script sends, one command per line, and write no scene file");
     app.add_flag("-q,--quiet", quiet, "Print errors only (no warnings or notes)");
+    app.add_option("--depfile", depfile, "Also write a make rule listing every file the compile read (the script, includes, objects, pictures), like gcc -MD");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -68,6 +69,13 @@ int main(int argc, char** argv) {
     if (!written) {
         std::cerr << "rsc: error: " << written.error().message << '\n';
         return 1;
+    }
+    if (!depfile.empty()) {
+        auto deps = rs::writeFileAtomically(depfile, rs::makeDependencies(output, input, program->dependencies));
+        if (!deps) {
+            std::cerr << "rsc: error: " << deps.error().message << '\n';
+            return 1;
+        }
     }
     return 0;
 }

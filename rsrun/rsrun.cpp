@@ -5,7 +5,12 @@
 
 #include "base/progress.h"
 #include "render/jobs.h"
+#include "sceneio/pipeline.h"
 #include "sceneio/scene_file.h"
+#include "script/readargs.h"
+
+#include <filesystem>
+#include <optional>
 
 int main(int argc, char** argv) {
     CLI::App app{"rsrun: render the jobs of a RayStorm scene file (.rsb, made by rsc)"};
@@ -16,7 +21,8 @@ int main(int argc, char** argv) {
     bool list = false, quiet = false, stats = false;
     uint64_t seed = 0;
     uint32_t antialias = 0, softShadow = 0, reference = 0;
-    std::string compare, sampleMap;
+    std::string compare, sampleMap, time, frames, stamps;
+    bool makefile = false;
     app.add_option("scene", input, "The scene file to render")->required();
     app.add_option("-C,--directory", directory, "Write SAVEPIC pictures relative to this directory (default: .)");
     app.add_option("--job", job, "Render only this job (see --list)")->check(CLI::NonNegativeNumber);
@@ -31,6 +37,10 @@ int main(int argc, char** argv) {
     app.add_option("--reference", reference, "Render a converged reference: N×N jittered samples in every pixel, each with its own lens and light point")->check(CLI::Range(1, 64));
     app.add_option("--compare", compare, "After rendering, print RMSE, PSNR and the largest error against this picture");
     app.add_option("--sample-map", sampleMap, "Write a picture of which pixels were supersampled (white) to this file; needs --job or a single job");
+    app.add_option("--time", time, "Render at time T, or over the shutter interval FROM:TO, instead of the job's FROM/TO");
+    app.add_option("--frames", frames, "Render frames A-B of the job (frame f over f .. f + the job's shutter length) to -o PATTERN, e.g. -o 'f%04d.png'");
+    app.add_flag("--makefile", makefile, "Print Makefile rules with one target per picture (relative to -C DIR) and exit");
+    app.add_option("--stamps", stamps, "Write one stamp file per job into this directory, rewritten only when the job changes, and exit (the --makefile rules use it)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -49,6 +59,59 @@ int main(int argc, char** argv) {
         rs::render::listJobs(root, std::cout);
         return 0;
     }
+    if (makefile) {
+        std::error_code ec;
+        std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+        rs::sceneio::writeMakefile(root, input, directory, ec || self.empty() ? "rsrun" : self, std::cout);
+        return 0;
+    }
+    if (!stamps.empty()) {
+        auto written = rs::sceneio::writeStamps(file->bytes(), stamps);
+        if (!written) {
+            std::cerr << "rsrun: error: " << written.error().message << '\n';
+            return 1;
+        }
+        return 0;
+    }
+    std::optional<double> timeFrom, timeTo;
+    if (!time.empty()) {
+        auto number = [](const std::string& s, double& v) {
+            float f;
+            if (!rs::parseReal(s, f) || f < 0) return false;
+            v = f;
+            return true;
+        };
+        size_t colon = time.find(':');
+        double a = 0, b = 0;
+        bool ok = colon == std::string::npos ? number(time, a) && number(time, b)
+                                             : number(time.substr(0, colon), a) && number(time.substr(colon + 1), b) && a <= b;
+        if (!ok) {
+            std::cerr << "rsrun: error: --time takes T or FROM:TO with 0 <= FROM <= TO, not '" << time << "'\n";
+            return 2;
+        }
+        timeFrom = a, timeTo = b;
+    }
+    long frameFirst = 0, frameLast = -1;
+    if (!frames.empty()) {
+        size_t dash = frames.find('-', 1);
+        int64_t a = 0, b = 0;
+        bool ok = dash != std::string::npos && rs::parseInteger(frames.substr(0, dash), a) &&
+                  rs::parseInteger(frames.substr(dash + 1), b) && a >= 0 && a <= b;
+        if (!ok) {
+            std::cerr << "rsrun: error: --frames takes A-B with 0 <= A <= B, not '" << frames << "'\n";
+            return 2;
+        }
+        if (output.empty() || !rs::render::frameName(output, 0)) {
+            std::cerr << "rsrun: error: --frames needs -o with a frame pattern such as 'frame%04d.png'\n";
+            return 2;
+        }
+        if (!time.empty()) {
+            std::cerr << "rsrun: error: --frames and --time do not go together\n";
+            return 2;
+        }
+        frameFirst = a, frameLast = b;
+        if (job < 0) job = 0;
+    }
     if (job >= 0 && static_cast<uint32_t>(job) >= jobs) {
         std::cerr << "rsrun: error: there is no job " << job << " (the file has " << jobs << ")\n";
         return 2;
@@ -63,7 +126,7 @@ int main(int argc, char** argv) {
 
     int status = 0;
     auto run = [&](uint32_t index) {
-        rs::ProgressLine progress("job " + std::to_string(index), !quiet);
+        rs::ProgressLine progress(frames.empty() ? "job " + std::to_string(index) : output, !quiet);
         rs::render::RenderOptions options;
         options.threads = threads;
         options.progress = [&progress](double f) { progress.update(f); };
@@ -71,6 +134,8 @@ int main(int argc, char** argv) {
         options.antialias = antialias;
         options.softShadow = softShadow;
         options.referenceSide = reference;
+        options.timeFrom = timeFrom;
+        options.timeTo = timeTo;
         std::vector<uint8_t> map;
         if (!sampleMap.empty()) options.sampleMap = &map;
         rs::render::RenderStats s;
@@ -105,7 +170,16 @@ int main(int argc, char** argv) {
             rs::render::printStats(s, std::cerr);
         }
     };
-    if (job >= 0) {
+    if (frameLast >= frameFirst && job >= 0) {
+        const rs::fb::Job& j = *root.jobs()->Get(static_cast<uint32_t>(job));
+        double shutter = j.time_to() - j.time_from();
+        std::string pattern = output;
+        for (long f = frameFirst; f <= frameLast && status == 0; ++f) {
+            output = *rs::render::frameName(pattern, f);
+            timeFrom = double(f), timeTo = double(f) + shutter;
+            run(static_cast<uint32_t>(job));
+        }
+    } else if (job >= 0) {
         run(static_cast<uint32_t>(job));
     } else {
         bool any = false;

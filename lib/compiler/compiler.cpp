@@ -59,6 +59,25 @@ std::optional<scene::Program> compileText(SourceManager& sources, const std::str
     return compileScript(*sources.add(name, std::move(text)), sources, diags, options);
 }
 
+std::string makeDependencies(const std::string& target, const std::string& script,
+                             const std::vector<std::string>& dependencies) {
+    auto word = [](const std::string& s) {
+        std::string out;
+        for (char c : s) {
+            if (c == ' ' || c == '#' || c == '\\') out += '\\';
+            if (c == '$') out += '$';
+            out += c;
+        }
+        return out;
+    };
+    std::string rule = word(target) + ":";
+    rule += " " + word(script);
+    for (const std::string& d : dependencies) rule += " \\\n  " + word(d);
+    rule += "\n";
+    for (const std::string& d : dependencies) rule += "\n" + word(d) + ":\n";
+    return rule;
+}
+
 std::vector<uint8_t> serialize(const scene::Program& program) {
     return sceneio::writeSceneFile(program, std::string("rsc ") + RS_VERSION_STRING);
 }

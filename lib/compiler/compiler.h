@@ -39,6 +39,11 @@ std::optional<scene::Program> compileText(SourceManager& sources, const std::str
                                           std::string text, DiagnosticEngine& diags,
                                           const CompileOptions& options = {});
 
+// A make rule `target: script dependencies...`, plus an empty rule for each dependency so make
+// does not stop when one is deleted (like gcc -MD -MP).
+std::string makeDependencies(const std::string& target, const std::string& script,
+                             const std::vector<std::string>& dependencies);
+
 // The scene file bytes for a compiled program.
 std::vector<uint8_t> serialize(const scene::Program& program);
 

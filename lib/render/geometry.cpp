@@ -1,5 +1,7 @@
 #include "render/geometry.h"
 
+#include <optional>
+
 #include "octree/octree.h"
 
 #include <algorithm>
@@ -164,17 +166,20 @@ bool hitTriangle(const RayData& r, const float* p0, const float* p1, const float
 }
 
 bool hitSphere(const fb::Sphere& s, const RayData& r, float tMin, float& t) {
-    // In double: a far-away sphere would lose the discriminant to cancellation in float.
+    // In double: a far-away sphere would lose the discriminant to cancellation in float. The
+    // direction need not be unit length (rays carried into an actor's frame are not); for a
+    // unit direction a = 1 and every step below is exact as before.
     glm::dvec3 f(double(r.origin[0]) - s.center().x(), double(r.origin[1]) - s.center().y(),
                  double(r.origin[2]) - s.center().z());
     glm::dvec3 d(r.direction[0], r.direction[1], r.direction[2]);
+    double a = glm::dot(d, d);
     double b = glm::dot(f, d);
     double radius = s.radius();
-    glm::dvec3 perpendicular = f - b * d;
+    glm::dvec3 perpendicular = f - (b / a) * d;
     double disc = radius * radius - glm::dot(perpendicular, perpendicular);
     if (disc < 0.0) return false;
-    double root = std::sqrt(disc);
-    float t0 = static_cast<float>(-b - root), t1 = static_cast<float>(-b + root);
+    double root = std::sqrt(disc * a);
+    float t0 = static_cast<float>((-b - root) / a), t1 = static_cast<float>((-b + root) / a);
     if (t0 > tMin) {
         t = t0;
         return true;
@@ -625,14 +630,32 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
 
 } // namespace
 
+glm::vec3 ActorPose::normalToWorld(const glm::vec3& n) const {
+    glm::vec3 w = glm::transpose(inverse) * n;
+    float len = glm::length(w);
+    return len > 0.0f ? w / len : n;
+}
+
+glm::vec3 ActorPose::normalToLocal(const glm::vec3& n) const {
+    glm::vec3 l = glm::transpose(linear) * n;
+    float len = glm::length(l);
+    return len > 0.0f ? l / len : n;
+}
+
 SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
     : planes_(spanOf(scene.planes())), useOctree_(options.octree) {
+    if (scene.plane_actors() && scene.plane_actors()->size() == planes_.size()) {
+        planeActors_ = {scene.plane_actors()->data(), scene.plane_actors()->size()};
+        for (int32_t a : planeActors_) moves_ = moves_ || a >= 0;
+    }
 #ifdef RS_GEOMETRY_SSE2
     simd_ = options.simd;
 #endif
     if (scene.groups())
         for (const fb::Group* g : *scene.groups()) {
             GroupView v;
+            v.actor = g->actor();
+            moves_ = moves_ || v.actor >= 0;
             v.spheres = spanOf(g->spheres());
             v.vertices = spanOf(g->vertices());
             v.normals = spanOf(g->normals());
@@ -647,14 +670,23 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
         }
 }
 
+fb::Plane SceneGeometry::planeAt(uint32_t index, const ScenePose* pose) const {
+    const fb::Plane& p = planes_[index];
+    const ActorPose* a = pose && !planeActors_.empty() ? pose->of(planeActors_[index]) : nullptr;
+    if (!a) return p;
+    glm::vec3 point = a->toWorld(toGlm(p.point())), normal = a->normalToWorld(toGlm(p.normal()));
+    return fb::Plane(fb::Vec3(point.x, point.y, point.z), fb::Vec3(normal.x, normal.y, normal.z), p.surface());
+}
+
 template <bool AnyHit>
 bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
-                          std::span<const uint8_t> opaque, TraceCounters& counters) const {
-    RayData r(ray);
+                          std::span<const uint8_t> opaque, TraceCounters& counters,
+                          const ScenePose* pose) const {
+    RayData world(ray);
     for (uint32_t i = 0; i < planes_.size(); ++i) {
         ++counters.primitiveTests;
         float t;
-        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} || !hitPlane(planes_[i], r, tMin, t))
+        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} || !hitPlane(planeAt(i, pose), world, tMin, t))
             continue;
         if constexpr (AnyHit) {
             uint32_t s = planes_[i].surface();
@@ -667,6 +699,12 @@ bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId
     // is a list: each group's walk starts with its own root box.
     for (uint32_t g = 0; g < groups_.size(); ++g) {
         const GroupView& gv = groups_[g];
+        // A moved group is traced in its own time-0 frame: the ray goes there instead, its
+        // direction not renormalised, so distances along it stay those of the world ray.
+        const ActorPose* a = pose ? pose->of(gv.actor) : nullptr;
+        std::optional<RayData> local;
+        if (a) local.emplace(Ray{a->toLocal(ray.origin), a->inverse * ray.direction});
+        const RayData& r = local ? *local : world;
         uint32_t sphereCount = static_cast<uint32_t>(gv.spheres.size());
         uint32_t excluded = ~0u;
         if (exclude.group == g && exclude.kind == PrimitiveKind::Sphere) excluded = exclude.index;
@@ -699,22 +737,36 @@ bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId
 }
 
 bool SceneGeometry::intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
-                              TraceCounters& counters) const {
+                              TraceCounters& counters, const ScenePose* pose) const {
     Nearest best(tMax);
-    if (!trace<false>(ray, tMin, best, exclude, {}, counters)) return false;
+    if (!trace<false>(ray, tMin, best, exclude, {}, counters, pose)) return false;
     hit = best.hit;
     return true;
 }
 
 bool SceneGeometry::occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
-                             std::span<const uint8_t> opaque, TraceCounters& counters) const {
+                             std::span<const uint8_t> opaque, TraceCounters& counters,
+                             const ScenePose* pose) const {
     Nearest segment(tMax);
-    return trace<true>(ray, tMin, segment, exclude, opaque, counters);
+    return trace<true>(ray, tMin, segment, exclude, opaque, counters, pose);
 }
 
-SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit) const {
+SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit, const ScenePose* pose) const {
     SurfacePoint sp;
     sp.position = ray.origin + hit.t * ray.direction;
+    const PrimitiveId& hid = hit.primitive;
+    // For a moved group, work in its time-0 frame and carry the results back out.
+    const ActorPose* a = nullptr;
+    if (pose && (hid.kind == PrimitiveKind::Sphere || hid.kind == PrimitiveKind::Triangle))
+        a = pose->of(groups_[hid.group].actor);
+    if (a) {
+        Ray local{a->toLocal(ray.origin), a->inverse * ray.direction};
+        SurfacePoint l = surfacePoint(local, hit, nullptr);
+        l.position = a->toWorld(l.position);
+        l.geometricNormal = a->normalToWorld(l.geometricNormal);
+        l.shadingNormal = a->normalToWorld(l.shadingNormal);
+        return l;
+    }
     // A zero-area triangle that the watertight test still reports (its projected area rounds
     // away from zero) has no normal of its own; it faces the ray instead of giving NaN.
     auto unitOr = [&](glm::vec3 n) {
@@ -724,7 +776,7 @@ SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit) const {
     const PrimitiveId& id = hit.primitive;
     switch (id.kind) {
     case PrimitiveKind::Plane: {
-        const fb::Plane& p = planes_[id.index];
+        const fb::Plane p = planeAt(id.index, pose);
         sp.geometricNormal = sp.shadingNormal = toGlm(p.normal());
         sp.surface = p.surface();
         break;

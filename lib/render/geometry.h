@@ -9,6 +9,7 @@
 
 #include <cfloat>
 #include <cstdint>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 #include <span>
 #include <vector>
@@ -60,7 +61,33 @@ inline float offsetDistance(const glm::vec3& origin, float t, const glm::vec3& p
     return m * (64.0f * FLT_EPSILON) + FLT_MIN;
 }
 
+// Where every actor has moved its things at one time (lib/math/keyframes.h): world(t) =
+// linear·world(0) + translation. Geometry bound to an actor is traced in its time-0 frame, so
+// its octree never changes; rays are carried into that frame instead.
+struct ActorPose {
+    glm::mat3 linear{1.0f};
+    glm::mat3 inverse{1.0f};
+    glm::mat3 rotation{1.0f};
+    glm::vec3 translation{0.0f};
+    glm::vec3 scale{1.0f};
+
+    glm::vec3 toWorld(const glm::vec3& p) const { return linear * p + translation; }
+    glm::vec3 toLocal(const glm::vec3& p) const { return inverse * (p - translation); }
+    // Normals keep perpendicular under non-uniform scale with the inverse transpose.
+    glm::vec3 normalToWorld(const glm::vec3& n) const;
+    glm::vec3 normalToLocal(const glm::vec3& n) const;
+};
+
+// The poses of all actors of a scene at one time; index = actor.
+struct ScenePose {
+    std::vector<ActorPose> actors;
+    const ActorPose* of(int32_t actor) const {
+        return actor >= 0 && static_cast<size_t>(actor) < actors.size() ? &actors[actor] : nullptr;
+    }
+};
+
 struct GroupView {
+    int32_t actor = -1; // moves the group, or -1
     std::span<const fb::Sphere> spheres;
     std::span<const fb::Vec3> vertices;
     std::span<const fb::Vec3> normals;
@@ -92,18 +119,23 @@ class SceneGeometry {
   public:
     explicit SceneGeometry(const fb::Scene& scene, GeometryOptions options = {});
 
-    // The nearest hit with tMin < t < tMax, skipping `exclude`.
+    // The nearest hit with tMin < t < tMax, skipping `exclude`. `pose` places what actors move
+    // (null: everything at time 0).
     bool intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
-                   TraceCounters& counters) const;
+                   TraceCounters& counters, const ScenePose* pose = nullptr) const;
 
     // For shadow rays: whether the segment tMin < t < tMax meets a primitive other than
     // `exclude` whose surface is opaque (`opaque[surface] != 0`; an empty span makes every
     // surface opaque, a surface past its end counts as opaque). Stops at the first such
     // blocker found, in no particular order, so it is cheaper than intersect().
     bool occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
-                  std::span<const uint8_t> opaque, TraceCounters& counters) const;
+                  std::span<const uint8_t> opaque, TraceCounters& counters,
+                  const ScenePose* pose = nullptr) const;
 
-    SurfacePoint surfacePoint(const Ray& ray, const Hit& hit) const;
+    SurfacePoint surfacePoint(const Ray& ray, const Hit& hit, const ScenePose* pose = nullptr) const;
+
+    // Whether any geometry is moved by an actor.
+    bool moves() const { return moves_; }
 
     // Whether the SSE2 kernels run (the default build on x86-64) or the portable ones.
     bool simd() const { return simd_; }
@@ -111,9 +143,13 @@ class SceneGeometry {
   private:
     template <bool AnyHit>
     bool trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
-               std::span<const uint8_t> opaque, TraceCounters& counters) const;
+               std::span<const uint8_t> opaque, TraceCounters& counters, const ScenePose* pose) const;
+    // A plane as it stands in `pose`.
+    fb::Plane planeAt(uint32_t index, const ScenePose* pose) const;
 
     std::span<const fb::Plane> planes_;
+    std::span<const int32_t> planeActors_; // empty, or one per plane
+    bool moves_ = false;
     std::vector<GroupView> groups_;
     bool useOctree_ = true;
     bool simd_ = false;

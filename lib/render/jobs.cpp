@@ -1,5 +1,6 @@
 #include "render/jobs.h"
 
+#include <cctype>
 #include <cstdio>
 #include <ostream>
 
@@ -102,6 +103,39 @@ Expected<void> writeSampleMap(const std::vector<uint8_t>& map, uint32_t width, u
     for (size_t i = 0; i < map.size() && i < size_t{width} * height; ++i)
         if (map[i]) image.pixels[i * 3] = image.pixels[i * 3 + 1] = image.pixels[i * 3 + 2] = 255;
     return writeImage(path, image, *format);
+}
+
+Expected<std::string> frameName(const std::string& pattern, long frame) {
+    std::string out;
+    int conversions = 0;
+    for (size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '%') {
+            out += pattern[i];
+            continue;
+        }
+        if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+            out += '%';
+            ++i;
+            continue;
+        }
+        size_t j = i + 1;
+        bool zero = j < pattern.size() && pattern[j] == '0';
+        if (zero) ++j;
+        size_t widthStart = j;
+        while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+        if (j >= pattern.size() || pattern[j] != 'd' || j - widthStart > 2)
+            return makeError("'" + pattern + "' is not a frame pattern: use one %d, %04d or similar");
+        int width = j > widthStart ? std::stoi(pattern.substr(widthStart, j - widthStart)) : 0;
+        std::string number = std::to_string(frame < 0 ? -frame : frame);
+        if (static_cast<int>(number.size()) < width) number.insert(0, width - number.size(), zero ? '0' : ' ');
+        if (frame < 0) number.insert(0, "-");
+        out += number;
+        ++conversions;
+        i = j;
+    }
+    if (conversions != 1)
+        return makeError("the frame pattern '" + pattern + "' needs exactly one %d (e.g. frame%04d.png)");
+    return out;
 }
 
 void printStats(const RenderStats& s, std::ostream& out) {

@@ -38,6 +38,10 @@ Expected<std::string> compareWithFile(const Image& rendered, const std::string& 
 Expected<void> writeSampleMap(const std::vector<uint8_t>& map, uint32_t width, uint32_t height,
                               const std::string& path);
 
+// The file name of frame `frame` from a printf-style pattern with one integer conversion
+// (`name%04d.png`); `%%` is a percent sign. Anything else is an error.
+Expected<std::string> frameName(const std::string& pattern, long frame);
+
 // Rays by kind, time and rays per second, for --stats.
 void printStats(const RenderStats& stats, std::ostream& out);
 

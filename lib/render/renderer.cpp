@@ -41,6 +41,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     Camera camera(glm::dvec3(toGlm(*cam.position())), glm::dvec3(toGlm(*cam.viewpoint())),
                   glm::dvec3(toGlm(*cam.viewup())), cam.fov_x(), cam.fov_y(), job.width(),
                   job.height());
+    const double timeFrom = options.timeFrom.value_or(job.time_from());
+    const double timeTo = options.timeTo.value_or(options.timeFrom ? timeFrom : job.time_to());
     const bool reference = options.referenceSide > 0;
     const uint32_t n = reference ? options.referenceSide
                                  : options.antialias > 0 ? options.antialias : job.antialias()->samples();
@@ -50,6 +52,28 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     lightSampling.seed = options.seed;
     lightSampling.referenceSide = options.referenceSide;
     Shader shader(file, scene, job, lightSampling);
+
+    // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval, at
+    // even steps from FROM to TO, or one random time in each of m² even slots with RANDJIT.
+    // Only worth it when something moves.
+    const uint32_t timeSamples = job.distrib_samples() * job.distrib_samples();
+    const bool blur = timeSamples > 1 && timeTo > timeFrom && shader.hasActors();
+    const glm::dvec3 eye0(toGlm(*cam.position())), look0(toGlm(*cam.viewpoint())), up(toGlm(*cam.viewup()));
+    const int32_t eyeActor = cam.position_actor(), lookActor = cam.viewpoint_actor();
+    // The camera as its actors have moved it; unchanged when that would leave it degenerate.
+    auto cameraAt = [&](const ScenePose& pose) {
+        glm::dvec3 eye = eye0, look = look0;
+        if (const ActorPose* a = pose.of(eyeActor)) eye = glm::dvec3(a->toWorld(glm::vec3(eye0)));
+        if (const ActorPose* a = pose.of(lookActor)) look = glm::dvec3(a->toWorld(glm::vec3(look0)));
+        glm::dvec3 dir = look - eye;
+        if (glm::length(dir) <= 0 || glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
+            return camera;
+        return Camera(eye, look, up, cam.fov_x(), cam.fov_y(), job.width(), job.height());
+    };
+    ScenePose staticPose;
+    shader.poseAt(timeFrom, staticPose);
+    const Camera staticCamera = cameraAt(staticPose);
+    tbb::enumerable_thread_specific<ScenePose> scratchPoses;
 
     // Depth of field needs the sub-rays of antialiasing (spec 4.4); a reference always has them.
     const double aperture = cam.aperture();
@@ -88,12 +112,30 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
         });
     };
 
+    // A primary sample: one ray at the render's time, or the average over the shutter's time
+    // samples, each with everything (the camera too) where its actors have it then.
+    auto overTime = [&](uint32_t x, uint32_t row, uint32_t s, ScenePose& scratch, RayCounts& local,
+                        auto&& makeRay) -> glm::dvec3 {
+        if (!blur) return glm::dvec3(shader.primary(makeRay(staticCamera), {x, row, s}, local, &staticPose));
+        glm::dvec3 sum(0.0);
+        for (uint32_t k = 0; k < timeSamples; ++k) {
+            double slot = jitter ? (k + random01(options.seed, x, row, s * 64 + k, 0, SampleUse::Time)) / timeSamples
+                                 : double(k) / (timeSamples - 1);
+            shader.poseAt(timeFrom + slot * (timeTo - timeFrom), scratch);
+            Camera moved = cameraAt(scratch);
+            sum += glm::dvec3(shader.primary(makeRay(moved), {x, row, s * timeSamples + k}, local, &scratch));
+        }
+        return sum / double(timeSamples);
+    };
+
     // First pass: one ray through each pixel's integer coordinate.
     if (!everyPixel) {
         forRows([&](uint32_t row, RayCounts& local) {
+            ScenePose& scratch = scratchPoses.local();
             for (uint32_t x = left; x <= right; ++x) {
-                Color c = shader.primary(camera.pixelRay(x, row), {x, row, 0}, local);
-                toBytes(c, image.pixel(x, row));
+                double cy = double(job.height()) - 1.0 - row;
+                glm::dvec3 c = overTime(x, row, 0, scratch, local, [&](const Camera& c) { return c.ray(x, cy); });
+                toBytes(Color(c), image.pixel(x, row));
             }
         });
     }
@@ -140,6 +182,7 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
         for (double& w : weights) w /= total;
         const uint32_t cells = n * n;
         forRows([&](uint32_t row, RayCounts& local) {
+            ScenePose& scratch = scratchPoses.local();
             for (uint32_t x = left; x <= right; ++x) {
                 if (!marked[size_t{row} * job.width() + x]) continue;
                 glm::dvec3 sum(0.0);
@@ -148,8 +191,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
                     for (uint32_t i = 0; i < n; ++i) {
                         uint32_t s = j * n + i;
                         double px = x + offsets[i], py = cy + offsets[j];
-                        Ray ray;
-                        if (lens) {
+                        auto makeRay = [&](const Camera& c) {
+                            if (!lens) return c.ray(px, py);
                             // Each sub-ray looks through its own cell of the lens, shuffled so
                             // lens and pixel positions do not correlate.
                             uint32_t cell = shuffledCell(s, cells, jitter ? options.seed : 0, x, row,
@@ -157,11 +200,9 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
                             float u = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensX) : 0.5f;
                             float v = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensY) : 0.5f;
                             double a = 2.0 * ((cell % n) + u) / n - 1.0, b = 2.0 * ((cell / n) + v) / n - 1.0;
-                            ray = camera.lensRay(px, py, a, b, aperture, cam.focal_distance());
-                        } else {
-                            ray = camera.ray(px, py);
-                        }
-                        sum += weights[s] * glm::dvec3(shader.primary(ray, {x, row, s}, local));
+                            return c.lensRay(px, py, a, b, aperture, cam.focal_distance());
+                        };
+                        sum += weights[s] * overTime(x, row, s, scratch, local, makeRay);
                     }
                 toBytes(Color(sum), image.pixel(x, row));
             }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "image/image.h"
@@ -28,6 +29,8 @@ struct RenderOptions {
     uint32_t referenceSide = 0;
     // When given, receives one byte per pixel: 1 where the pixel was supersampled.
     std::vector<uint8_t>* sampleMap = nullptr;
+    // Render at this time or shutter interval instead of the job's FROM/TO (rsrun --time).
+    std::optional<double> timeFrom, timeTo;
 };
 
 struct RenderStats {

@@ -11,7 +11,7 @@
 namespace rs::render {
 
 // What a random number is for; part of its key, so the dimensions never correlate.
-enum class SampleUse : uint32_t { LensX, LensY, LightX, LightY, LensCell, LightCell };
+enum class SampleUse : uint32_t { LensX, LensY, LightX, LightY, LensCell, LightCell, Time };
 
 // splitmix64's finaliser: a bijection with good avalanche, cheap enough per sample.
 inline uint64_t mixBits(uint64_t z) {

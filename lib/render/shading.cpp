@@ -43,11 +43,11 @@ Surface unpack(const fb::SceneFile& file, const fb::Surface& s) {
             m.wrap = static_cast<texture::BrushWrap>(b->wrap());
             m.axes = unpack(*b->axes());
             m.repeat = b->repeat(), m.mirror = b->mirror(), m.soft = b->soft();
-            out.brushes.push_back({m, pictureView(file, b->picture())});
+            out.brushes.push_back({m, pictureView(file, b->picture()), b->actor()});
         }
     if (s.textures())
         for (const fb::Texture* t : *s.textures()) {
-            SurfaceTexture st{static_cast<texture::Kind>(t->kind()), {}, unpack(*t->axes())};
+            SurfaceTexture st{static_cast<texture::Kind>(t->kind()), {}, unpack(*t->axes()), t->actor()};
             for (int k = 0; k < texture::kParameterSlots; ++k) st.parameters[k] = t->parameters()->Get(k);
             out.textures.push_back(st);
         }
@@ -62,9 +62,12 @@ Light unpack(const fb::Light& l) {
     out.size = l.size();
     out.shadow = l.shadow();
     out.falloff = l.falloff();
-    glm::vec3 axis = toGlm(*l.lookpoint()) - out.position;
+    out.lookpoint = toGlm(*l.lookpoint());
+    glm::vec3 axis = out.lookpoint - out.position;
     float len = glm::length(axis);
     out.spotAxis = len > 0.0f ? axis / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    out.actor = l.actor();
+    out.lookActor = l.lookpoint_actor();
     out.cosAngle = l.cos_angle();
     out.falloffRadius = l.falloff_radius();
     out.direction = toGlm(*l.direction());
@@ -113,16 +116,56 @@ Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job&
     if (scene.lights())
         for (auto it = scene.lights()->rbegin(); it != scene.lights()->rend(); ++it)
             lights_.push_back(unpack(**it));
+    if (scene.actors())
+        for (const fb::Actor* a : *scene.actors()) {
+            auto track = [](const flatbuffers::Vector<const fb::Keyframe*>* keys) {
+                std::vector<Key> out;
+                if (keys)
+                    for (const fb::Keyframe* k : *keys)
+                        out.push_back({k->from(), k->to(), glm::dvec3(toGlm(k->value())), k->spline()});
+                return out;
+            };
+            actors_.push_back({track(a->position()), track(a->alignment()), track(a->size())});
+        }
     const fb::World& w = *job.world();
     world_ = World{toGlm(*w.background()), toGlm(*w.ambient()), w.fog_length(), w.fog_height(),
                    toGlm(*w.fog_color()), pictureView(file, w.backdrop()),
                    pictureView(file, w.reflection_map())};
 }
 
-Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts) const {
+Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts, const ScenePose* pose) const {
     ++counts.primary;
-    return trace(ray, Path{1, Color(1.0f), false, pixel}, PrimitiveId{}, RayKind::Primary, counts,
+    return trace(ray, Path{1, Color(1.0f), false, pixel, pose}, PrimitiveId{}, RayKind::Primary, counts,
                  nullptr);
+}
+
+void Shader::poseAt(double t, ScenePose& pose) const {
+    pose.actors.resize(actors_.size());
+    for (size_t i = 0; i < actors_.size(); ++i) {
+        ActorMotion m = actorMotion(actors_[i].position, actors_[i].alignment, actors_[i].size, t);
+        ActorPose& p = pose.actors[i];
+        p.linear = glm::mat3(m.linear);
+        p.inverse = glm::mat3(glm::inverse(m.linear));
+        p.rotation = glm::mat3(m.rotation);
+        p.translation = glm::vec3(m.translation);
+        p.scale = glm::vec3(m.scale);
+    }
+}
+
+Light Shader::lightAt(const Light& light, const ScenePose* pose) const {
+    if (!pose || (light.actor < 0 && light.lookActor < 0)) return light;
+    Light l = light;
+    if (const ActorPose* a = pose->of(light.actor)) {
+        l.position = a->toWorld(light.position);
+        l.direction = a->rotation * light.direction;
+        l.size = light.size * a->scale.x; // as the original: the radius follows size.x
+    }
+    if (const ActorPose* a = pose->of(light.lookActor)) l.lookpoint = a->toWorld(light.lookpoint);
+    else if (const ActorPose* a = pose->of(light.actor)) l.lookpoint = a->toWorld(light.lookpoint);
+    glm::vec3 axis = l.lookpoint - l.position;
+    float len = glm::length(axis);
+    if (len > 0.0f) l.spotAxis = axis / len;
+    return l;
 }
 
 Color Shader::backdropAt(PixelPosition pixel) const {
@@ -155,13 +198,25 @@ Color Shader::environment(const glm::vec3& d) const {
     return texture::sampleBrush(m, at, true);
 }
 
-Material Shader::materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal) const {
+Material Shader::materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal,
+                            const ScenePose* pose) const {
     const Surface& s = surfaces_[surface];
     Material m = s.material;
     if (s.brushes.empty() && s.textures.empty()) return m;
     texture::Patch patch{normal, m.diffuse, m.reflect, m.transpar, m.specular, m.difftrans};
-    for (const SurfaceBrush& b : s.brushes) texture::applyBrush(b.mapping, b.image, point, patch);
-    for (const SurfaceTexture& t : s.textures) texture::apply(t.kind, t.parameters, t.axes, point, patch);
+    // A brush or texture bound to an actor is looked up where the point was at time 0, so it
+    // moves with the actor like everything else.
+    auto inFrameOf = [&](int32_t actor, auto&& apply) {
+        const ActorPose* a = pose ? pose->of(actor) : nullptr;
+        if (!a) return apply(point);
+        patch.normal = a->normalToLocal(patch.normal);
+        apply(a->toLocal(point));
+        patch.normal = a->normalToWorld(patch.normal);
+    };
+    for (const SurfaceBrush& b : s.brushes)
+        inFrameOf(b.actor, [&](const glm::vec3& p) { texture::applyBrush(b.mapping, b.image, p, patch); });
+    for (const SurfaceTexture& t : s.textures)
+        inFrameOf(t.actor, [&](const glm::vec3& p) { texture::apply(t.kind, t.parameters, t.axes, p, patch); });
     m.diffuse = patch.diffuse, m.reflect = patch.reflect, m.transpar = patch.transpar;
     m.specular = patch.specular, m.difftrans = patch.difftrans;
     normal = patch.normal;
@@ -182,7 +237,7 @@ Color Shader::fogMiss(const Ray& ray, const Color& c) const { return fogHit(ray,
 Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
                     RayCounts& counts, float* distance) const {
     Hit hit;
-    if (!geometry_.intersect(ray, 0.0f, kInfinity, exclude, hit, counts.trace)) {
+    if (!geometry_.intersect(ray, 0.0f, kInfinity, exclude, hit, counts.trace, path.pose)) {
         if (distance) *distance = kInfinity;
         // Primary and refracted rays see the backdrop behind the pixel, undistorted, as the
         // original did; reflections see the reflection map.
@@ -196,22 +251,22 @@ Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKi
 }
 
 Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
-                          PrimitiveId exclude, Color light, RayCounts& counts) const {
+                          PrimitiveId exclude, Color light, RayCounts& counts, const ScenePose* pose) const {
     Ray ray{from, toLight};
     float tMin = 0.0f;
     // Any opaque blocker ends it, and the octree can stop at the first one it meets.
     ++counts.shadow;
-    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace)) return Color(0.0f);
+    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose)) return Color(0.0f);
     if (!anyTransparent_) return light;
     // Each transparent surface on the way filters the light (a transparent sphere filters
     // it twice, once per crossing).
     while (true) {
         ++counts.shadow;
         Hit hit;
-        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace)) return light;
-        SurfacePoint sp = geometry_.surfacePoint(ray, hit);
+        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace, pose)) return light;
+        SurfacePoint sp = geometry_.surfacePoint(ray, hit, pose);
         glm::vec3 normal = sp.shadingNormal; // only textures that bend it look at it here
-        const Color filter = materialAt(sp.surface, sp.position, normal).transpar;
+        const Color filter = materialAt(sp.surface, sp.position, normal, pose).transpar;
         if (!anyAbove(filter, kEpsilon)) return Color(0.0f);
         light *= filter;
         if (!anyAbove(light, kEpsilon)) return Color(0.0f);
@@ -221,9 +276,10 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
 
 Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
                             const glm::vec3& g, const glm::vec3& t, Color colour, bool shadowed,
-                            float offset, PrimitiveId self, const PixelPosition& pixel,
+                            float offset, PrimitiveId self, const Path& path,
                             RayCounts& counts) const {
     const LightSampling& ls = lightSampling_;
+    const PixelPosition& pixel = path.pixel;
     // A light with a size casts soft shadows: its disk, facing the hit point, is sampled on a
     // stratified side×side grid (the intended grid; the original's collapsed to one row).
     uint32_t side = ls.referenceSide > 0 ? 1 : ls.side;
@@ -263,7 +319,7 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
         if (shadowed) {
             glm::vec3 toLight = -fromLight / dist;
             glm::vec3 side = glm::dot(toLight, g) >= 0.0f ? g : -g;
-            lc = transmitted(h + offset * side, toLight, dist, self, lc, counts);
+            lc = transmitted(h + offset * side, toLight, dist, self, lc, counts, path.pose);
         }
         sum += lc;
     }
@@ -271,14 +327,14 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
 }
 
 Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const {
-    SurfacePoint sp = geometry_.surfacePoint(ray, hit);
+    SurfacePoint sp = geometry_.surfacePoint(ray, hit, path.pose);
     const glm::vec3 d = ray.direction;
     const glm::vec3 h = sp.position;
     // Surfaces are two-sided: both normals face the incoming ray.
     glm::vec3 g = sp.geometricNormal, n = sp.shadingNormal;
     if (glm::dot(d, g) > 0.0f) g = -g;
     if (glm::dot(d, n) > 0.0f) n = -n;
-    const Material s = materialAt(sp.surface, h, n);
+    const Material s = materialAt(sp.surface, h, n, path.pose);
 
     Color c = s.ambient * world_.ambient;
     float k = -glm::dot(d, n);
@@ -292,7 +348,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
     const float offset = offsetDistance(ray.origin, hit.t, h);
 
     for (uint32_t lightIndex = 0; lightIndex < lights_.size(); ++lightIndex) {
-        const Light& light = lights_[lightIndex];
+        const Light light = lightAt(lights_[lightIndex], path.pose);
         glm::vec3 fromLight = h - light.position;
         float dist = glm::length(fromLight);
         if (!(dist > 0.0f)) continue;
@@ -315,7 +371,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
             if (glm::dot(t, light.direction) <= 0.0f) continue;
         }
         bool shadowed = light.shadow && !quick_ && !s.bright;
-        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path.pixel, counts);
+        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path, counts);
         if (!anyAbove(lc, kEpsilon)) continue;
 
         float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
@@ -357,7 +413,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
                 Ray refracted{h + offset * side, dir};
                 ++counts.refracted;
                 float lambda;
-                Color ct = trace(refracted, Path{path.depth + 1, next, !path.inside, path.pixel},
+                Color ct = trace(refracted, Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
                                  PrimitiveId{}, RayKind::Refracted, counts, &lambda);
                 if (lambda < kInfinity && s.foglen > kEpsilon) {
                     float f = std::pow(0.5f, lambda / s.foglen);
@@ -375,7 +431,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         if (anyAbove(next, kContributionCutoff)) {
             ++counts.reflected;
             Ray reflected{h + offset * g, r};
-            c += s.reflect * trace(reflected, Path{path.depth + 1, next, path.inside, path.pixel},
+            c += s.reflect * trace(reflected, Path{path.depth + 1, next, path.inside, path.pixel, path.pose},
                                    hit.primitive, RayKind::Reflected, counts, nullptr);
         }
     }

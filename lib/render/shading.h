@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "math/keyframes.h"
 #include "render/geometry.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
@@ -27,11 +28,13 @@ struct SurfaceTexture {
     texture::Kind kind;
     texture::Parameters parameters;
     texture::TextureAxes axes;
+    int32_t actor; // the texture moves with it, or -1
 };
 
 struct SurfaceBrush {
     texture::Brush mapping;
     texture::BrushImageView image; // pixels in the mapped scene file
+    int32_t actor;
 };
 
 struct Surface {
@@ -51,6 +54,8 @@ struct Light {
     float cosAngle;
     float falloffRadius;
     glm::vec3 direction; // directional lights, as given
+    int32_t actor, lookActor;
+    glm::vec3 lookpoint;
 };
 
 struct World {
@@ -68,6 +73,11 @@ struct World {
 struct PixelPosition {
     uint32_t column = 0, row = 0;
     uint32_t sample = 0;
+};
+
+// An actor's tracks, ready to evaluate at any time.
+struct ActorTracks {
+    std::vector<Key> position, alignment, size;
 };
 
 // How the shader samples area lights.
@@ -93,8 +103,15 @@ class Shader {
     Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job,
            const LightSampling& lightSampling);
 
-    // The colour seen along a primary ray through `pixel`.
-    Color primary(const Ray& ray, PixelPosition pixel, RayCounts& counts) const;
+    // The colour seen along a primary ray through `pixel`, with everything actors move placed
+    // as `pose` says (null: at time 0).
+    Color primary(const Ray& ray, PixelPosition pixel, RayCounts& counts,
+                  const ScenePose* pose = nullptr) const;
+
+    // Every actor's pose at time t, into `pose` (its storage is reused).
+    void poseAt(double t, ScenePose& pose) const;
+    // Whether anything in the scene moves at all (then motion blur has something to blur).
+    bool hasActors() const { return !actors_.empty(); }
 
     // The backdrop's colour at a pixel (nearest neighbour, scaled to the picture size), or
     // black without one: what pixels outside the render box show.
@@ -109,6 +126,7 @@ class Shader {
         Color contribution;
         bool inside; // flips at every refraction
         PixelPosition pixel;
+        const ScenePose* pose;
     };
 
     Color trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
@@ -116,17 +134,20 @@ class Shader {
     Color shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const;
     // The surface's attributes at a point, with its brushes and textures applied; they may
     // also bend the shading normal.
-    Material materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal) const;
+    Material materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal,
+                        const ScenePose* pose) const;
     Color environment(const glm::vec3& direction) const;
     // The light that reaches `from` from a light at distance `distance` along `toLight`,
     // filtered by every transparent surface in between; zero when something opaque blocks it.
     Color transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
-                      PrimitiveId exclude, Color light, RayCounts& counts) const;
+                      PrimitiveId exclude, Color light, RayCounts& counts, const ScenePose* pose) const;
     // The light's colour reaching `h`, averaged over its area's samples: fall-off, then
     // shadows (when the light casts them here) towards each sample point.
     Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h, const glm::vec3& g,
                         const glm::vec3& t, Color colour, bool shadowed, float offset,
-                        PrimitiveId self, const PixelPosition& pixel, RayCounts& counts) const;
+                        PrimitiveId self, const Path& path, RayCounts& counts) const;
+    // A light as it stands in `pose`.
+    Light lightAt(const Light& light, const ScenePose* pose) const;
     Color fogHit(const Ray& ray, float distance, const Color& c) const;
     Color fogMiss(const Ray& ray, const Color& c) const;
 
@@ -136,6 +157,7 @@ class Shader {
     bool anyTransparent_ = false;
     uint32_t width_, height_;
     std::vector<Light> lights_; // newest first, the order RayStorm evaluates them in
+    std::vector<ActorTracks> actors_;
     World world_;
     LightSampling lightSampling_;
     bool quick_;

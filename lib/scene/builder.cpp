@@ -156,7 +156,46 @@ struct CommandTable {
         return it->second;
     }
 
-    static void notAnActorYet(const C& c) { c.unsupportedIfGiven("ACTOR", "actors"); }
+    // The actor an argument names, if given (error 23 for a name no NEWACTOR defined).
+    static std::optional<uint32_t> actorIndex(B& b, const C& c, std::string_view arg) {
+        if (!c.has(arg)) return std::nullopt;
+        std::string name = c.text(arg);
+        auto it = b.actorNames_.find(name);
+        if (it == b.actorNames_.end())
+            fail("actor " + quote(name) + " is not defined (give NEWACTOR first)", err::kActorUndefined, c.item(arg));
+        return it->second;
+    }
+
+    // The group the geometry of `actor` goes into: the static group, or the actor's own.
+    static Group& groupFor(B& b, std::optional<uint32_t> actor) {
+        if (!actor) return b.scene_.group;
+        for (Group& g : b.scene_.actorGroups)
+            if (g.actor == actor) return g;
+        b.scene_.actorGroups.emplace_back();
+        b.scene_.actorGroups.back().actor = actor;
+        return b.scene_.actorGroups.back();
+    }
+
+    // POSITION, ALIGNMENT and SIZE: a key for the current actor's track.
+    static Reply keyframe(B& b, const C& c, std::vector<Keyframe> Actor::*track, std::string_view valueArg) {
+        if (!b.currentActor_)
+            fail("no actor defined: give NEWACTOR before " + std::string(valueArg) + " keys", err::kActorUndefined);
+        Keyframe k;
+        k.from = c.real("FROM", 0.0f);
+        k.to = c.real("TO", 0.0f);
+        if (k.from < 0 || k.to < 0) fail("FROM and TO must not be negative", err::kTimeInterval, c.item(k.from < 0 ? "FROM" : "TO"));
+        if (k.from > k.to) fail("FROM is later than TO", err::kTimeInterval, c.item("FROM"));
+        k.value = std::string(valueArg) == "SIZE" ? axisSize(c, valueArg, glm::vec3(1.0f)) : c.vector(valueArg, {});
+        if (c.has("TYPE")) {
+            std::string type = upper(c.text("TYPE"));
+            if (type == "SPLINE") k.spline = true;
+            else if (type != "LINEAR")
+                fail("unknown interpolation " + quote(c.text("TYPE")) + " (LINEAR or SPLINE)", err::kInterpolation, c.item("TYPE"));
+        }
+        (b.scene_.actors[*b.currentActor_].*track).push_back(k);
+        b.sceneChanged_ = true;
+        return {};
+    }
 
     // Finds and reads a picture once per file; `notFound` is the RayStorm number for a file
     // that is not there (9 for brushes, 11 for backdrops and reflection maps).
@@ -203,7 +242,8 @@ struct CommandTable {
 
     // The surface an imported surface becomes: its attributes, its textures (built in, by
     // name) and its brushes (read from the brush path).
-    static Surface importedSurface(B& b, const C& c, const std::string& object, const import::Surface& in) {
+    static Surface importedSurface(B& b, const C& c, const std::string& object, const import::Surface& in,
+                                   std::optional<uint32_t> actor) {
         Surface s;
         s.name = object + ":" + in.name;
         const import::SurfaceAttributes& a = in.attributes;
@@ -228,6 +268,7 @@ struct CommandTable {
             brush.mapping.wrap = static_cast<texture::BrushWrap>(br.wrap);
             brush.mapping.repeat = br.repeat, brush.mapping.mirror = br.mirror;
             brush.mapping.axes = {br.pos, br.xAxis, br.yAxis, br.zAxis, br.size};
+            brush.actor = actor;
             s.brushes.push_back(brush);
         }
         for (const import::TextureRef& t : in.textures) {
@@ -240,6 +281,7 @@ struct CommandTable {
             tex.kind = *kind;
             std::copy(t.params.begin(), t.params.end(), tex.parameters.begin());
             tex.axes = {t.pos, t.xAxis, t.yAxis, t.zAxis, t.size};
+            tex.actor = actor;
             if (tex.axes.size.x == 0 || tex.axes.size.y == 0 || tex.axes.size.z == 0)
                 fail("texture " + quote(t.file) + " of " + quote(in.name) + " has a zero axis length",
                      err::kObjectRead, c.item("NAME"));
@@ -250,7 +292,7 @@ struct CommandTable {
 
     static void loadObject(B& b, const C& c) {
         std::string name = c.text("NAME");
-        notAnActorYet(c);
+        auto actor = actorIndex(b, c, "ACTOR");
         import::Placement placement;
         placement.pos = glm::dvec3(c.vector("POS", glm::vec3(0.0f)));
         placement.alignDegrees = glm::dvec3(c.vector("ALIGN", glm::vec3(0.0f)));
@@ -278,7 +320,7 @@ struct CommandTable {
                 surfaceOf.push_back(*replacement);
                 continue;
             }
-            b.scene_.surfaces.push_back(importedSurface(b, c, stem, in));
+            b.scene_.surfaces.push_back(importedSurface(b, c, stem, in, actor));
             surfaceOf.push_back(static_cast<uint32_t>(b.scene_.surfaces.size() - 1));
         }
         auto surface = [&](uint32_t i) {
@@ -286,7 +328,7 @@ struct CommandTable {
             return surfaceOf[i];
         };
 
-        Group& g = b.scene_.group;
+        Group& g = groupFor(b, actor);
         uint64_t dropped = 0;
         for (const import::Mesh& m : object->meshes) {
             uint32_t base = static_cast<uint32_t>(g.vertices.size());
@@ -309,7 +351,8 @@ struct CommandTable {
                        quote(name) + " dropped (points repeated or on one line)",
                    err::kTriangle);
         for (const import::Sphere& sp : object->spheres) g.spheres.push_back({sp.center, sp.radius, surface(sp.surface)});
-        for (const import::Plane& p : object->planes) b.scene_.planes.push_back({p.point, p.normal, surface(p.surface)});
+        for (const import::Plane& p : object->planes)
+            b.scene_.planes.push_back({p.point, p.normal, surface(p.surface), actor});
         // An NFF scene's lights come with it. NFF gives them all the same brightness; as the
         // SPD's own notes suggest, each gets 1/sqrt(number of lights) so the sum stays sane.
         if (!object->lights.empty()) {
@@ -319,6 +362,7 @@ struct CommandTable {
                 light.position = l.position;
                 light.color = l.color * scale;
                 light.shadow = true;
+                light.actor = actor;
                 b.scene_.lights.push_back(light);
             }
         }
@@ -361,7 +405,6 @@ struct CommandTable {
     }
 
     static void commonLight(B& b, const C& c, Light& l) {
-        (void)b;
         l.position = c.vector("POS", l.position);
         l.color = c.color("COLOR", l.color);
         l.size = c.real("SIZE", l.size);
@@ -369,7 +412,7 @@ struct CommandTable {
         l.shadow = c.flag("SHADOW");
         l.falloff = c.real("FALLOFF", l.falloff);
         if (l.falloff < 0) fail("FALLOFF must not be negative", 0, c.item("FALLOFF"));
-        notAnActorYet(c);
+        l.actor = actorIndex(b, c, "ACTOR");
         c.unsupportedIfGiven("SHADOWMAP", "shadow maps");
         c.unsupportedIfGiven("SHADOWMAPSIZE", "shadow maps");
         // NOSTAR and NOFLARES are accepted: they only matter for STAR and FLARE, which are
@@ -418,8 +461,8 @@ struct CommandTable {
                 if (cam.focalDistance <= 0)
                     fail("FOCALDIST must be positive", 0, c.item("FOCALDIST"));
                 if (cam.aperture < 0) fail("APERTURE must not be negative", 0, c.item("APERTURE"));
-                c.unsupportedIfGiven("POSACTOR", "actors");
-                c.unsupportedIfGiven("VIEWACTOR", "actors");
+                cam.positionActor = actorIndex(b, c, "POSACTOR");
+                cam.viewActor = actorIndex(b, c, "VIEWACTOR");
                 c.unsupportedIfGiven("FASTDOF", "post-process depth of field");
                 validateCamera(cam, c.item("POS"));
                 b.settings_.camera = cam;
@@ -458,7 +501,6 @@ struct CommandTable {
             int64_t s = c.integer("SAMPLES", 1), ss = c.integer("SOFTSHADOW", 1);
             if (s < 1 || s > 8) fail("SAMPLES must be 1..8", err::kDistrib, c.item("SAMPLES"));
             if (ss < 1 || ss > 8) fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
-            if (s > 1) fail("DISTRIB SAMPLES above 1 (motion blur) is not supported yet", 0, c.item("SAMPLES"));
             b.settings_.distribSamples = static_cast<uint32_t>(s);
             b.settings_.distribSoftShadow = static_cast<uint32_t>(ss);
             return {};
@@ -577,7 +619,7 @@ struct CommandTable {
                 l.falloffRadius = c.real("FALLOFFRADIUS", l.falloffRadius);
                 if (l.falloffRadius < 0 || l.falloffRadius > 1)
                     fail("FALLOFFRADIUS must be 0..1", 0, c.item("FALLOFFRADIUS"));
-                c.unsupportedIfGiven("LOOKP_ACTOR", "actors");
+                l.lookActor = actorIndex(b, c, "LOOKP_ACTOR");
                 b.scene_.lights.push_back(l);
                 b.sceneChanged_ = true;
                 return {};
@@ -637,9 +679,9 @@ struct CommandTable {
                              known + " (third-party .itx modules are m68k code and cannot be run)",
                          err::kTextureOpen, c.item("NAME"));
                 }
-                notAnActorYet(c);
                 Texture t;
                 t.kind = *kind;
+                t.actor = actorIndex(b, c, "ACTOR");
                 // Omitted axes take the modules' own defaults: origin, no rotation, size 32.
                 glm::vec3 pos = c.vector("POS", glm::vec3(0.0f));
                 glm::vec3 align = c.vector("ALIGN", glm::vec3(0.0f));
@@ -676,7 +718,7 @@ struct CommandTable {
                     fail("unknown brush wrapping " + quote(c.text("WRAP")) +
                              " (FLAT, WRAPX, WRAPY or WRAPXY)",
                          err::kBrushWrap, c.item("WRAP"));
-                notAnActorYet(c);
+                brush.actor = actorIndex(b, c, "ACTOR");
                 brush.mapping.type = *type;
                 brush.mapping.wrap = *wrap;
                 brush.mapping.axes = texture::axesFromAlign(c.vector("POS", {}), c.vector("ALIGN", {}),
@@ -697,9 +739,9 @@ struct CommandTable {
             s.center = c.vector("POS", s.center);
             s.radius = c.real("RADIUS", 1);
             if (!(s.radius > 0)) fail("RADIUS must be positive", 0, c.item("RADIUS"));
-            notAnActorYet(c);
+            auto actor = actorIndex(b, c, "ACTOR");
             if (c.real("FUZZY", 0) != 0) c.unsupportedIfGiven("FUZZY", "hypertextures");
-            b.scene_.group.spheres.push_back(s);
+            groupFor(b, actor).spheres.push_back(s);
             b.sceneChanged_ = true;
             return {};
         });
@@ -711,7 +753,7 @@ struct CommandTable {
             if (glm::length(n) <= 0) fail("NORM must not be zero", err::kVector, c.item("NORM"));
             // The original used NORM as given; a non-unit normal only made the shading wrong.
             p.normal = glm::normalize(n);
-            notAnActorYet(c);
+            p.actor = actorIndex(b, c, "ACTOR");
             b.scene_.planes.push_back(p);
             b.sceneChanged_ = true;
             return {};
@@ -724,7 +766,7 @@ struct CommandTable {
                 fail("give all three vertex normals N1, N2, N3 or none", 0,
                      c.item(c.has("N1") ? (c.has("N2") ? "N2" : "N1") : "N3"));
             glm::vec3 n[3] = {c.vector("N1", {}), c.vector("N2", {}), c.vector("N3", {})};
-            notAnActorYet(c);
+            auto actor = actorIndex(b, c, "ACTOR");
             for (int k = 0; normals == 3 && k < 3; ++k) {
                 const char* name = k == 0 ? "N1" : k == 1 ? "N2" : "N3";
                 if (glm::length(n[k]) <= 0) fail(std::string(name) + " must not be zero", err::kVector, c.item(name));
@@ -741,7 +783,7 @@ struct CommandTable {
                        err::kTriangle);
                 return {};
             }
-            Group& g = b.scene_.group;
+            Group& g = groupFor(b, actor);
             Triangle t;
             t.surface = surface;
             t.smooth = normals == 3;
@@ -765,10 +807,22 @@ struct CommandTable {
             loadObject(b, c);
             return {};
         });
-        notYet("NEWACTOR", "NAME/A,POS,ALIGN,SIZE", "actors");
-        notYet("POSITION", "FROM/A,TO/A,POS/A,TYPE", "actors");
-        notYet("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE", "actors");
-        notYet("SIZE", "FROM/A,TO/A,SIZE/A,TYPE", "actors");
+        add("NEWACTOR", "NAME/A,POS,ALIGN,SIZE", [](B& b, const C& c) -> Reply {
+            Actor a;
+            a.name = c.text("NAME");
+            a.position.push_back({0, 0, c.vector("POS", glm::vec3(0.0f)), false});
+            a.alignment.push_back({0, 0, c.vector("ALIGN", glm::vec3(0.0f)), false});
+            a.size.push_back({0, 0, axisSize(c, "SIZE", glm::vec3(1.0f)), false});
+            b.scene_.actors.push_back(std::move(a));
+            uint32_t index = static_cast<uint32_t>(b.scene_.actors.size() - 1);
+            b.actorNames_[b.scene_.actors.back().name] = index;
+            b.currentActor_ = index;
+            b.sceneChanged_ = true;
+            return {};
+        });
+        add("POSITION", "FROM/A,TO/A,POS/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::position, "POS"); });
+        add("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::alignment, "ALIGN"); });
+        add("SIZE", "FROM/A,TO/A,SIZE/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::size, "SIZE"); });
         return t;
     }
 
@@ -795,6 +849,8 @@ void SceneBuilder::resetAll() {
     lastSnapshot_.reset();
     surfaceNames_.clear();
     currentSurface_.reset();
+    actorNames_.clear();
+    currentActor_.reset();
     settings_ = Job{};
     octreeDepth_ = 3;
     octreeDepthGiven_ = false;

@@ -50,6 +50,8 @@ class SceneBuilder : public CommandHost {
     std::optional<uint32_t> lastSnapshot_;
     std::map<std::string, uint32_t> surfaceNames_; // case-sensitive, newest definition wins
     std::optional<uint32_t> currentSurface_;
+    std::map<std::string, uint32_t> actorNames_; // likewise
+    std::optional<uint32_t> currentActor_;
 
     Job settings_; // camera, world, resolution, antialias, distrib of the next render
     uint32_t octreeDepth_ = 3;

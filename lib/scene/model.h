@@ -18,18 +18,33 @@ namespace rs::scene {
 
 using Color = glm::vec3;
 
+// An actor (NEWACTOR): three tracks of keys, each starting with the initial value over
+// [0, 0]. Things bound to it name it by its index in Scene::actors.
+struct Keyframe {
+    float from = 0.0f, to = 0.0f;
+    glm::vec3 value{0.0f};
+    bool spline = false;
+};
+
+struct Actor {
+    std::string name;
+    std::vector<Keyframe> position, alignment, size;
+};
+
 // An Imagine texture on a surface (IMTEXTURE), with its parameters already completed by the
-// texture's defaults.
+// texture's defaults; it moves with its actor, if it has one.
 struct Texture {
     texture::Kind kind = texture::Kind::Checker;
     texture::Parameters parameters{};
     texture::TextureAxes axes;
+    std::optional<uint32_t> actor;
 };
 
 // An image map on a surface (BRUSH); `picture` indexes Program::pictures.
 struct Brush {
     uint32_t picture = 0;
     texture::Brush mapping;
+    std::optional<uint32_t> actor;
 };
 
 // A picture rsc read (brush, backdrop, reflection map), embedded once per file.
@@ -69,6 +84,7 @@ struct Plane {
     glm::vec3 point{0.0f};
     glm::vec3 normal{0.0f, 1.0f, 0.0f}; // unit length
     uint32_t surface = 0;
+    std::optional<uint32_t> actor;
 };
 
 // A triangle of a group: indices into the group's vertices (and normals when smooth).
@@ -78,8 +94,10 @@ struct Triangle {
     bool smooth = false;
 };
 
-// Bounded geometry that shares one octree.
+// Bounded geometry that shares one octree: the static group, or all the geometry one actor
+// moves (its octree is built at time 0 and moves with the actor, so no frame rebuilds it).
 struct Group {
+    std::optional<uint32_t> actor;
     std::vector<Sphere> spheres;
     std::vector<glm::vec3> vertices;
     std::vector<glm::vec3> normals; // one per vertex (unused entries are zero)
@@ -101,6 +119,8 @@ struct Light {
     float cosAngle = 0.7854f;
     float falloffRadius = 1.0f;
     glm::vec3 direction{0.0f, 0.0f, 1.0f};
+    std::optional<uint32_t> actor;     // moves the light
+    std::optional<uint32_t> lookActor; // moves a spot light's look point
 };
 
 // Everything a STARTRENDER renders except the settings: what CLEANUP throws away.
@@ -108,7 +128,9 @@ struct Scene {
     std::vector<Surface> surfaces;
     std::vector<Light> lights; // definition order
     std::vector<Plane> planes;
-    Group group;
+    Group group;                    // geometry no actor moves
+    std::vector<Group> actorGroups; // one per actor that moves geometry
+    std::vector<Actor> actors;
     // STARTRENDER DEPTH caps the octree when the script gave it; otherwise the compiler chooses.
     uint32_t octreeDepth = 3;
     bool octreeDepthGiven = false;
@@ -123,6 +145,8 @@ struct Camera {
     float fovY = 45.0f;
     float focalDistance = 1.0f;
     float aperture = 0.0f;
+    std::optional<uint32_t> positionActor; // moves the eye
+    std::optional<uint32_t> viewActor;     // moves the look-at point
 };
 
 struct World {

@@ -9,6 +9,8 @@
 
 #include <flatbuffers/reflection.h>
 
+#include "schema/scene_generated.h"
+
 namespace rs {
 extern const std::span<const unsigned char> kSceneSchemaBinary;
 }
@@ -289,7 +291,97 @@ class Walker {
     TextEmitter* text_;
 };
 
+// FNV-1a over every field a table reaches: scalars and structs by their bytes, strings and
+// vectors of scalars or structs by their contents, tables recursively. Absent fields hash as
+// their field id alone, so a default and an absent value differ only where the file differs.
+class Digest {
+  public:
+    explicit Digest(const reflection::Schema& schema) : schema_(schema) {}
+
+    void table(const reflection::Object& object, const flatbuffers::Table& t) {
+        for (const reflection::Field* f : *object.fields()) field(*f, t);
+    }
+    uint64_t value() const { return h_; }
+
+  private:
+    void bytes(const void* p, size_t n) {
+        const uint8_t* b = static_cast<const uint8_t*>(p);
+        for (size_t i = 0; i < n; ++i) h_ = (h_ ^ b[i]) * 0x100000001B3ull;
+    }
+    void number(uint64_t v) { bytes(&v, sizeof v); }
+
+    void field(const reflection::Field& f, const flatbuffers::Table& t) {
+        number(f.id());
+        const reflection::Type& type = *f.type();
+        const uint8_t* at = t.GetAddressOf(f.offset());
+        if (!at) return;
+        switch (type.base_type()) {
+        case reflection::String: {
+            const flatbuffers::String* s = flatbuffers::GetFieldS(t, f);
+            number(s->size());
+            bytes(s->data(), s->size());
+            break;
+        }
+        case reflection::Obj: {
+            const reflection::Object& object = *schema_.objects()->Get(type.index());
+            if (object.is_struct()) bytes(t.GetStruct<const uint8_t*>(f.offset()), object.bytesize());
+            else table(object, *flatbuffers::GetFieldT(t, f));
+            break;
+        }
+        case reflection::Vector: {
+            const flatbuffers::VectorOfAny* v = flatbuffers::GetFieldAnyV(t, f);
+            number(v->size());
+            if (type.element() == reflection::Obj) {
+                const reflection::Object& object = *schema_.objects()->Get(type.index());
+                if (object.is_struct()) {
+                    bytes(v->Data(), size_t{v->size()} * object.bytesize());
+                } else {
+                    auto* tables = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::Table>>*>(v);
+                    for (flatbuffers::uoffset_t i = 0; i < tables->size(); ++i) table(object, *tables->Get(i));
+                }
+            } else if (type.element() == reflection::String) {
+                auto* strings = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>*>(v);
+                for (flatbuffers::uoffset_t i = 0; i < strings->size(); ++i) {
+                    number(strings->Get(i)->size());
+                    bytes(strings->Get(i)->data(), strings->Get(i)->size());
+                }
+            } else {
+                bytes(v->Data(), size_t{v->size()} * flatbuffers::GetTypeSize(type.element()));
+            }
+            break;
+        }
+        default:
+            bytes(at, flatbuffers::GetTypeSize(type.base_type()));
+        }
+    }
+
+    const reflection::Schema& schema_;
+    uint64_t h_ = 0xCBF29CE484222325ull;
+};
+
+const reflection::Object& objectNamed(const reflection::Schema& schema, const char* name) {
+    for (const reflection::Object* o : *schema.objects())
+        if (o->name()->str() == name) return *o;
+    return *schema.root_table();
+}
+
 } // namespace
+
+uint64_t jobDigest(std::span<const uint8_t> bytes, uint32_t jobIndex) {
+    const reflection::Schema& schema = *reflection::GetSchema(kSceneSchemaBinary.data());
+    const fb::SceneFile& file = *fb::GetSceneFile(bytes.data());
+    const fb::Job& job = *file.jobs()->Get(jobIndex);
+    Digest digest(schema);
+    digest.table(objectNamed(schema, "rs.fb.Job"), *reinterpret_cast<const flatbuffers::Table*>(&job));
+    digest.table(objectNamed(schema, "rs.fb.Scene"),
+                 *reinterpret_cast<const flatbuffers::Table*>(file.scenes()->Get(job.scene())));
+    // Pictures are few and shared; the digest takes them all rather than tracing which ones
+    // the job's brushes and world name.
+    if (file.pictures())
+        for (const fb::Picture* p : *file.pictures())
+            digest.table(objectNamed(schema, "rs.fb.Picture"), *reinterpret_cast<const flatbuffers::Table*>(p));
+    return digest.value();
+}
 
 void dump(std::span<const uint8_t> bytes, DumpFormat format, std::ostream& out) {
     const reflection::Schema& schema = *reflection::GetSchema(kSceneSchemaBinary.data());

@@ -51,7 +51,7 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
                                         cellVector, tree.depthChosen);
     return fb::CreateGroup(fbb, fbb.CreateVectorOfStructs(spheres),
                            fbb.CreateVectorOfStructs(vertices), fbb.CreateVectorOfStructs(normals),
-                           fbb.CreateVectorOfStructs(triangles), octreeTable);
+                           fbb.CreateVectorOfStructs(triangles), octreeTable, g.actor ? static_cast<int32_t>(*g.actor) : -1);
 }
 
 } // namespace rs::sceneio::detail

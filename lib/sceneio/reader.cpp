@@ -108,7 +108,24 @@ bool checkAxes(const fb::Axes* a) {
     return s.x() != 0 && s.y() != 0 && s.z() != 0;
 }
 
-void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, const std::string& where) {
+bool actorOrNone(int32_t actor, size_t actors) { return actor == -1 || (actor >= 0 && size_t(actor) < actors); }
+
+void checkActor(Checker& check, const fb::Actor& a, const std::string& where) {
+    auto track = [&](const flatbuffers::Vector<const fb::Keyframe*>* keys, const char* name, bool size) {
+        if (!check(keys && keys->size() >= 1, where + " has no " + name + " track")) return;
+        for (const fb::Keyframe* k : *keys) {
+            bool ok = finite(k->from()) && finite(k->to()) && k->from() >= 0 && k->from() <= k->to() &&
+                      finite(&k->value());
+            if (size) ok = ok && k->value().x() != 0 && k->value().y() != 0 && k->value().z() != 0;
+            check(ok, where + " has a bad " + name + " key");
+        }
+    };
+    track(a.position(), "position", false);
+    track(a.alignment(), "alignment", false);
+    track(a.size(), "size", true);
+}
+
+void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, size_t actors, const std::string& where) {
     bool ok = finite(sf.ambient()) && finite(sf.diffuse()) && finite(sf.specular()) &&
               finite(sf.difftrans()) && finite(sf.spectrans()) && finite(sf.reflect()) &&
               finite(sf.transpar()) && finite(sf.refexp()) && finite(sf.transexp()) &&
@@ -121,7 +138,7 @@ void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, const 
             if (params)
                 for (float p : *t->parameters()) params = params && finite(p);
             check(static_cast<int>(t->kind()) <= static_cast<int>(fb::TextureKind::MAX) && params &&
-                      checkAxes(t->axes()),
+                      checkAxes(t->axes()) && actorOrNone(t->actor(), actors),
                   where + " has a bad texture");
         }
     if (sf.brushes())
@@ -129,7 +146,7 @@ void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, const 
             check(b->picture() < pictures &&
                       static_cast<int>(b->type()) <= static_cast<int>(fb::BrushType::MAX) &&
                       static_cast<int>(b->wrap()) <= static_cast<int>(fb::BrushWrap::MAX) &&
-                      checkAxes(b->axes()),
+                      checkAxes(b->axes()) && actorOrNone(b->actor(), actors),
                   where + " has a bad brush");
 }
 
@@ -158,15 +175,21 @@ Expected<void> validate(const fb::SceneFile& file) {
             const fb::Scene& s = *file.scenes()->Get(static_cast<flatbuffers::uoffset_t>(si));
             std::string where = "scene " + std::to_string(si);
             size_t surfaces = sizeOf(s.surfaces());
+            size_t actors = sizeOf(s.actors());
+            if (s.actors())
+                for (size_t i = 0; i < actors; ++i)
+                    checkActor(check, *s.actors()->Get(static_cast<flatbuffers::uoffset_t>(i)),
+                               where + " actor " + std::to_string(i));
             if (s.surfaces())
                 for (size_t i = 0; i < surfaces; ++i)
                     checkSurface(check, *s.surfaces()->Get(static_cast<flatbuffers::uoffset_t>(i)), pictureCount,
-                                 where + " surface " + std::to_string(i));
+                                 actors, where + " surface " + std::to_string(i));
             if (s.lights())
                 for (const fb::Light* l : *s.lights()) {
                     bool ok = finite(l->position()) && finite(l->color()) && finite(l->lookpoint()) &&
                               finite(l->direction()) && finite(l->size()) && finite(l->falloff()) &&
                               finite(l->cos_angle()) && finite(l->falloff_radius()) &&
+                              actorOrNone(l->actor(), actors) && actorOrNone(l->lookpoint_actor(), actors) &&
                               static_cast<int>(l->kind()) <= static_cast<int>(fb::LightKind::MAX);
                     check(ok, where + " has a light with a bad value");
                 }
@@ -176,7 +199,13 @@ Expected<void> validate(const fb::SceneFile& file) {
                           where + " has a plane with a bad point or normal");
                     check(p->surface() < surfaces, where + " has a plane naming a surface out of range");
                 }
+            size_t planeActors = sizeOf(s.plane_actors());
+            check(planeActors == 0 || planeActors == sizeOf(s.planes()), where + " has plane actors that do not match its planes");
+            if (s.plane_actors())
+                for (int32_t a : *s.plane_actors()) check(actorOrNone(a, actors), where + " has a plane with a bad actor");
             check(sizeOf(s.groups()) >= 1, where + " has no geometry group");
+            if (s.groups())
+                for (const fb::Group* g : *s.groups()) check(actorOrNone(g->actor(), actors), where + " has a group with a bad actor");
             if (s.groups())
                 for (size_t gi = 0; gi < s.groups()->size(); ++gi)
                     checkGroup(check, *s.groups()->Get(static_cast<flatbuffers::uoffset_t>(gi)), surfaces,
@@ -193,6 +222,9 @@ Expected<void> validate(const fb::SceneFile& file) {
                       j.box_bottom() < j.height(),
                   where + " has a render box outside the picture");
             const fb::Camera& c = *j.camera();
+            size_t sceneActors = j.scene() < sceneCount ? sizeOf(file.scenes()->Get(j.scene())->actors()) : 0;
+            check(actorOrNone(c.position_actor(), sceneActors) && actorOrNone(c.viewpoint_actor(), sceneActors),
+                  where + " has a camera moved by an actor its scene does not have");
             bool camOk = finite(c.position()) && finite(c.viewpoint()) && finite(c.viewup()) &&
                          c.fov_x() > 0 && c.fov_x() < 180 && c.fov_y() > 0 && c.fov_y() < 180 &&
                          finite(c.focal_distance()) && finite(c.aperture());

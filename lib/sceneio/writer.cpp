@@ -20,6 +20,8 @@ static_assert(static_cast<int>(fb::BrushWrap::WrapX) == static_cast<int>(texture
 using detail::toFb;
 using detail::writeGroup;
 
+int32_t actorIndex(const std::optional<uint32_t>& actor) { return actor ? static_cast<int32_t>(*actor) : -1; }
+
 flatbuffers::Offset<fb::Axes> writeAxes(flatbuffers::FlatBufferBuilder& fbb,
                                         const texture::TextureAxes& a) {
     fb::Vec3 pos = toFb(a.pos), x = toFb(a.x), y = toFb(a.y), z = toFb(a.z), size = toFb(a.size);
@@ -34,13 +36,13 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb, c
             const texture::Brush& m = b.mapping;
             brushes.push_back(fb::CreateBrush(fbb, b.picture, static_cast<fb::BrushType>(m.type),
                                               static_cast<fb::BrushWrap>(m.wrap), m.repeat, m.mirror,
-                                              m.soft, writeAxes(fbb, m.axes)));
+                                              m.soft, writeAxes(fbb, m.axes), actorIndex(b.actor)));
         }
         std::vector<flatbuffers::Offset<fb::Texture>> textures;
         for (const scene::Texture& t : sf.textures)
             textures.push_back(fb::CreateTexture(fbb, static_cast<fb::TextureKind>(t.kind),
                                                  fbb.CreateVector(t.parameters.data(), t.parameters.size()),
-                                                 writeAxes(fbb, t.axes)));
+                                                 writeAxes(fbb, t.axes), actorIndex(t.actor)));
         fb::Vec3 ambient = toFb(sf.ambient), diffuse = toFb(sf.diffuse), specular = toFb(sf.specular),
                  difftrans = toFb(sf.difftrans), spectrans = toFb(sf.spectrans),
                  reflect = toFb(sf.reflect), transpar = toFb(sf.transpar);
@@ -58,14 +60,29 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb, c
                              : l.kind == scene::LightKind::Spot ? fb::LightKind::Spot
                                                                 : fb::LightKind::Directional;
         lights.push_back(fb::CreateLight(fbb, kind, &pos, &color, l.size, l.shadow, l.falloff, &look,
-                                         l.cosAngle, l.falloffRadius, &dir));
+                                         l.cosAngle, l.falloffRadius, &dir, actorIndex(l.actor),
+                                         actorIndex(l.lookActor)));
     }
     std::vector<fb::Plane> planes;
     for (const scene::Plane& p : s.planes) planes.emplace_back(toFb(p.point), toFb(p.normal), p.surface);
     std::vector<flatbuffers::Offset<fb::Group>> groups{writeGroup(fbb, s.group, s)};
+    for (const scene::Group& g : s.actorGroups) groups.push_back(writeGroup(fbb, g, s));
+    auto keys = [&](const std::vector<scene::Keyframe>& track) {
+        std::vector<fb::Keyframe> out;
+        for (const scene::Keyframe& k : track) out.emplace_back(k.from, k.to, toFb(k.value), k.spline);
+        return fbb.CreateVectorOfStructs(out);
+    };
+    std::vector<flatbuffers::Offset<fb::Actor>> actors;
+    for (const scene::Actor& a : s.actors)
+        actors.push_back(fb::CreateActor(fbb, fbb.CreateString(a.name), keys(a.position), keys(a.alignment),
+                                         keys(a.size)));
+    std::vector<int32_t> planeActors;
+    bool anyPlaneActor = std::any_of(s.planes.begin(), s.planes.end(), [](const scene::Plane& p) { return p.actor.has_value(); });
+    if (anyPlaneActor)
+        for (const scene::Plane& p : s.planes) planeActors.push_back(actorIndex(p.actor));
     return fb::CreateScene(fbb, fbb.CreateVector(surfaces), fbb.CreateVector(lights),
                            fbb.CreateVectorOfStructs(planes), fbb.CreateVector(groups), s.octreeDepth,
-                           s.minObjects);
+                           s.minObjects, fbb.CreateVector(actors), fbb.CreateVector(planeActors));
 }
 
 fb::PictureFormat toFb(scene::PictureFormat f) {
@@ -81,7 +98,8 @@ fb::PictureFormat toFb(scene::PictureFormat f) {
 flatbuffers::Offset<fb::Job> writeJob(flatbuffers::FlatBufferBuilder& fbb, const scene::Job& j) {
     fb::Vec3 pos = toFb(j.camera.position), view = toFb(j.camera.viewpoint), up = toFb(j.camera.viewup);
     auto camera = fb::CreateCamera(fbb, &pos, &view, &up, j.camera.fovX, j.camera.fovY,
-                                   j.camera.focalDistance, j.camera.aperture);
+                                   j.camera.focalDistance, j.camera.aperture,
+                                   actorIndex(j.camera.positionActor), actorIndex(j.camera.viewActor));
     fb::Vec3 back = toFb(j.world.background), ambient = toFb(j.world.ambient),
              fog = toFb(j.world.fogColor);
     auto picture = [](const std::optional<uint32_t>& p) { return p ? static_cast<int32_t>(*p) : -1; };

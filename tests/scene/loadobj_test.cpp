@@ -104,7 +104,7 @@ TEST_F(LoadObj, Errors) {
     EXPECT_EQ(compile("LOADOBJ nowhere.iob\n").errorCode(), err::kObjectOpen);
     EXPECT_EQ(compile("OBJECTPATH objects\nLOADOBJ junk.obj\n").errorCode(), err::kObjectFormat);
     EXPECT_EQ(compile("OBJECTPATH objects\nLOADOBJ tiny.nff SURFACE=nothing\n").errorCode(), err::kSurfaceUndefined);
-    EXPECT_EQ(compile("OBJECTPATH objects\nLOADOBJ tiny.nff ACTOR=a\n").errorCode(), 0) << "not supported yet";
+    EXPECT_EQ(compile("OBJECTPATH objects\nLOADOBJ tiny.nff ACTOR=a\n").errorCode(), err::kActorUndefined);
     std::ofstream(dir_ / "objects/bad.nff") << "s 0 0 0\n";
     Compiled bad = compile("OBJECTPATH objects\nLOADOBJ bad.nff\n");
     EXPECT_EQ(bad.errorCode(), err::kObjectRead);

@@ -27,7 +27,12 @@ SPHERE floor <1.5,0.5,1> 0.5
 SPHERE floor <-1.5,0.5,1> 0.5
 TRIANGLE floor <-1,0,2> <1,0,2> <0,1.5,2>
 TRIANGLE glass <-1,0,3> <1,0,3> <0,1.5,3> <0,0,-1> <0,0,-1> <0,0.2,-1>
-STARTRENDER
+NEWACTOR hop <0,0,0>
+POSITION 0 1 <0,1,0> SPLINE
+ALIGNMENT 0 1 <0,45,0>
+SPHERE floor <0,2,1> 0.3 ACTOR hop
+PLANE floor <0,-1,0> <0,1,0> ACTOR hop
+STARTRENDER FROM 0 TO 1
 SAVEPIC small.png
 )";
 
@@ -55,7 +60,8 @@ TEST(SceneFile, DumpShowsEveryFieldStably) {
           "kind: \"Spot\"", "cos_angle: 0.866025388", "spheres: 3",
           "[0]: {center: {x: 0, y: 1, z: 0}, radius: 1, surface: 1}", "triangles: 2",
           "surface_flags: 2147483649", "octree_depth: 3", "built: true", "jobs: 1", "width: 16",
-          "fog_length: 40", "name: \"small.png\"", "format: \"Png\""})
+          "fog_length: 40", "name: \"small.png\"", "format: \"Png\"", "actors: 1", "name: \"hop\"",
+          "spline: true", "plane_actors: 2"})
         EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "\n" << text;
     EXPECT_EQ(text, dumpText(compiledBytes())) << "the same script dumps to the same text";
 }

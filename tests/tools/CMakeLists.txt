@@ -1,4 +1,4 @@
-rs_add_test(cli_test SOURCES cli_test.cpp originals_test.cpp LIBS rs_image rs_base)
+rs_add_test(cli_test SOURCES cli_test.cpp originals_test.cpp pipeline_test.cpp LIBS rs_image rs_base)
 target_compile_definitions(cli_test PRIVATE
   RSC_PATH="$<TARGET_FILE:rsc>" RSRUN_PATH="$<TARGET_FILE:rsrun>" RSDUMP_PATH="$<TARGET_FILE:rsdump>")
 add_dependencies(cli_test rsc rsrun rsdump)
