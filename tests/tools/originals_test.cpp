@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
 #include "base/files.h"
+#include "image/image.h"
 
 namespace rs {
 namespace {
@@ -95,6 +97,56 @@ TEST(OriginalScripts, CompileOrFailWithALocatedReason) {
             EXPECT_NE(o.err.find(name + ":"), std::string::npos) << o.err;
             EXPECT_FALSE(fs::exists(rsb)) << name;
         }
+    }
+    fs::remove_all(out);
+}
+
+// The scripts that compile also render: every picture they save is there and is not blank, and
+// those the original renderer's pictures exist for match them (the same measure as the
+// command-stream test in render_test: a few rim pixels may differ).
+TEST(OriginalScripts, TheCompilingOnesRenderWithTheRexxFrontEnd) {
+    std::string dir = arexxDir();
+    if (dir.empty()) GTEST_SKIP() << "the original scripts are absent";
+    fs::path out = fs::temp_directory_path() / ("rs_orig_render_" + std::to_string(getpid()));
+    fs::create_directories(out);
+    int rendered = 0;
+    for (const auto& [name, expected] : kExpected) {
+        if (!expected.empty() || fs::path(name).extension() != ".ray" || name == "default.ray") continue;
+        std::string rsb = (out / (name + ".rsb")).string();
+        ASSERT_EQ(runRsc("'" + dir + "/" + name + "' -o '" + rsb + "'").status, 0) << name;
+        int raw = std::system((std::string(RSRUN_PATH) + " '" + rsb + "' -C '" + out.string() + "' --quiet 2>/dev/null").c_str());
+        ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
+        ++rendered;
+    }
+    EXPECT_EQ(rendered, 13);
+    int pictures = 0;
+    for (const auto& e : fs::directory_iterator(out)) {
+        if (e.path().extension() == ".rsb") continue;
+        auto img = readImage(e.path().string());
+        ASSERT_TRUE(img) << e.path();
+        std::set<uint32_t> colours;
+        for (size_t i = 0; i + 2 < img->pixels.size(); i += img->channels)
+            colours.insert(img->pixels[i] << 16 | img->pixels[i + 1] << 8 | img->pixels[i + 2]);
+        EXPECT_GT(colours.size(), 30u) << e.path() << " looks blank";
+        ++pictures;
+    }
+    EXPECT_GE(pictures, 13 + 17) << "bounce.ray alone saves 18 frames";
+    std::string renders = std::string(RS_SHARED_DIR) + "/scenes/original/renders/";
+    for (const char* name : {"simple", "attrtest", "brush", "fog1", "marble"}) {
+        auto ours = readImage((out / (std::string(name) + ".iff")).string());
+        auto original = readImage(renders + name + ".png");
+        ASSERT_TRUE(ours && original) << name;
+        ASSERT_EQ(ours->width, original->width);
+        uint64_t off = 0;
+        for (size_t i = 0; i < ours->pixels.size(); i += 3)
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(ours->pixels[i + k] - original->pixels[i + k]) > 1) {
+                    ++off;
+                    break;
+                }
+        double fraction = double(off) / (ours->width * ours->height);
+        // marble has our own noise; only its background and colours agree (render_test checks those).
+        if (std::string(name) != "marble") EXPECT_LE(fraction, 0.02) << name;
     }
     fs::remove_all(out);
 }
