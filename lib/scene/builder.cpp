@@ -53,25 +53,6 @@ std::vector<std::string> splitPathList(const std::string& list) {
     return dirs;
 }
 
-std::optional<PictureFormat> pictureFormatFromName(std::string_view name) {
-    std::string u = upper(name);
-    if (u == "ILBM" || u == "IFF") return PictureFormat::Ilbm;
-    if (u == "PNG") return PictureFormat::Png;
-    if (u == "TGA" || u == "TARGA") return PictureFormat::Tga;
-    if (u == "JPEG" || u == "JPG") return PictureFormat::Jpeg;
-    return std::nullopt;
-}
-
-std::optional<PictureFormat> pictureFormatFromExtension(std::string_view path) {
-    size_t slash = path.find_last_of('/');
-    size_t dot = path.find_last_of('.');
-    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash))
-        return std::nullopt;
-    std::string ext = upper(path.substr(dot + 1));
-    if (ext == "LBM" || ext == "ILBM") return PictureFormat::Ilbm;
-    return pictureFormatFromName(ext);
-}
-
 } // namespace
 
 // The arguments of the command being executed, with typed accessors that fail the command on
@@ -197,48 +178,48 @@ struct CommandTable {
         return {};
     }
 
-    // Finds and reads a picture once per file; `notFound` is the RayStorm number for a file
-    // that is not there (9 for brushes, 11 for backdrops and reflection maps).
+    // Reads a picture once per file, however many brushes, backdrops or objects name it.
+    static uint32_t readPicture(B& b, const C& c, const std::string& path, std::string_view arg) {
+        std::error_code ec;
+        std::string key = std::filesystem::weakly_canonical(path, ec).string();
+        if (ec) key = path;
+        if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
+        auto image = readImage(path);
+        if (!image) fail(image.error().message, err::kPictureRead, c.item(arg));
+        b.program_.pictures.push_back({path, image->width, image->height, image->channels, std::move(image->pixels)});
+        uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
+        b.picturesByPath_[key] = index;
+        b.noteDependency(path);
+        return index;
+    }
+
+    static std::string triedPlaces(const std::string& name, const std::string& scriptDir,
+                                   const std::vector<std::string>& pathList) {
+        std::string tried;
+        for (const std::string& p : searchCandidates(name, scriptDir, pathList)) tried += (tried.empty() ? "" : ", ") + p;
+        return tried;
+    }
+
+    // Finds a picture named by an argument on the brush path and reads it; `notFound` is the
+    // RayStorm number for a file that is not there (9 for brushes, 11 for backdrops and
+    // reflection maps).
     static uint32_t loadPicture(B& b, const C& c, std::string_view arg, int notFound) {
         std::string name = c.text(arg);
         auto path = findFile(name, b.options_.scriptDirectory, b.brushPath_);
-        if (!path) {
-            std::string tried;
-            for (const std::string& p : searchCandidates(name, b.options_.scriptDirectory, b.brushPath_))
-                tried += (tried.empty() ? "" : ", ") + p;
-            fail("cannot find picture " + quote(name) + " (looked for " + tried + ")", notFound,
-                 c.item(arg));
-        }
-        std::error_code ec;
-        std::string key = std::filesystem::weakly_canonical(*path, ec).string();
-        if (ec) key = *path;
-        if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
-        auto image = readImage(*path);
-        if (!image) fail(image.error().message, err::kPictureRead, c.item(arg));
-        Picture p{*path, image->width, image->height, image->channels, std::move(image->pixels)};
-        b.program_.pictures.push_back(std::move(p));
-        uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
-        b.picturesByPath_[key] = index;
-        b.noteDependency(*path);
-        return index;
+        if (!path)
+            fail("cannot find picture " + quote(name) + " (looked for " +
+                     triedPlaces(name, b.options_.scriptDirectory, b.brushPath_) + ")",
+                 notFound, c.item(arg));
+        return readPicture(b, c, *path, arg);
     }
 
     // A picture named inside an object file, on the brush path.
     static std::optional<uint32_t> objectPicture(B& b, const C& c, const std::string& name) {
         auto path = findFile(name, b.options_.scriptDirectory, b.brushPath_);
         if (!path) return std::nullopt;
-        std::error_code ec;
-        std::string key = std::filesystem::weakly_canonical(*path, ec).string();
-        if (ec) key = *path;
-        if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
-        auto image = readImage(*path);
-        if (!image) fail(image.error().message, err::kPictureRead, c.item("NAME"));
-        b.program_.pictures.push_back({*path, image->width, image->height, image->channels, std::move(image->pixels)});
-        uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
-        b.picturesByPath_[key] = index;
-        b.noteDependency(*path);
-        return index;
+        return readPicture(b, c, *path, "NAME");
     }
+
 
     // The surface an imported surface becomes: its attributes, its textures (built in, by
     // name) and its brushes (read from the brush path).
@@ -301,13 +282,10 @@ struct CommandTable {
         if (c.has("SURFACE")) replacement = surfaceIndex(b, c, "SURFACE");
 
         auto path = findFile(name, b.options_.scriptDirectory, b.objectPath_);
-        if (!path) {
-            std::string tried;
-            for (const std::string& p : searchCandidates(name, b.options_.scriptDirectory, b.objectPath_))
-                tried += (tried.empty() ? "" : ", ") + p;
-            fail("cannot find object " + quote(name) + " (looked for " + tried + ")", err::kObjectOpen,
-                 c.item("NAME"));
-        }
+        if (!path)
+            fail("cannot find object " + quote(name) + " (looked for " +
+                     triedPlaces(name, b.options_.scriptDirectory, b.objectPath_) + ")",
+                 err::kObjectOpen, c.item("NAME"));
         auto object = import::importObjectFile(*path, placement);
         if (!object) fail(object.error().message, object.error().code ? object.error().code : err::kObjectRead, c.item("NAME"));
         b.noteDependency(*path);
@@ -549,7 +527,7 @@ struct CommandTable {
             out.name = c.text("NAME");
             if (out.name.empty()) fail("NAME must not be empty", 0, c.item("NAME"));
             if (c.has("FORMAT")) {
-                auto f = pictureFormatFromName(c.text("FORMAT"));
+                auto f = formatFromName(c.text("FORMAT"));
                 if (!f)
                     fail("unknown picture format " + quote(c.text("FORMAT")) +
                              " (known: ILBM, PNG, TGA, JPEG)",
@@ -558,7 +536,7 @@ struct CommandTable {
             } else {
                 // The original always wrote its default (ILBM); we take the format a name's
                 // extension asks for and fall back to ILBM (docs/compatibility.md).
-                out.format = pictureFormatFromExtension(out.name).value_or(PictureFormat::Ilbm);
+                out.format = formatFromExtension(out.name).value_or(ImageFormat::Ilbm);
             }
             b.program_.jobs[*b.lastJob_].outputs.push_back(std::move(out));
             return {};

@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "image/image.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
 
@@ -166,11 +167,9 @@ struct Antialias {
     Color contrast{51.0f / 255.0f, 38.0f / 255.0f, 76.0f / 255.0f};
 };
 
-enum class PictureFormat { Ilbm, Png, Tga, Jpeg };
-
 struct Output {
     std::string name;
-    PictureFormat format = PictureFormat::Ilbm;
+    ImageFormat format = ImageFormat::Ilbm;
 };
 
 // One STARTRENDER.

@@ -85,12 +85,12 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb, c
                            s.minObjects, fbb.CreateVector(actors), fbb.CreateVector(planeActors));
 }
 
-fb::PictureFormat toFb(scene::PictureFormat f) {
+fb::PictureFormat toFb(ImageFormat f) {
     switch (f) {
-    case scene::PictureFormat::Ilbm: return fb::PictureFormat::Ilbm;
-    case scene::PictureFormat::Png: return fb::PictureFormat::Png;
-    case scene::PictureFormat::Tga: return fb::PictureFormat::Tga;
-    case scene::PictureFormat::Jpeg: return fb::PictureFormat::Jpeg;
+    case ImageFormat::Ilbm: return fb::PictureFormat::Ilbm;
+    case ImageFormat::Png: return fb::PictureFormat::Png;
+    case ImageFormat::Tga: return fb::PictureFormat::Tga;
+    case ImageFormat::Jpeg: return fb::PictureFormat::Jpeg;
     }
     return fb::PictureFormat::Ilbm;
 }

@@ -148,11 +148,11 @@ TEST(Builder, JobsSnapshotTheSceneAsItStood) {
     EXPECT_EQ(p.jobs[3].camera.position, glm::vec3(0, 0, -10)) << "CLEANUP resets the camera";
     ASSERT_EQ(p.jobs[0].outputs.size(), 1u);
     EXPECT_EQ(p.jobs[0].outputs[0].name, "a.png");
-    EXPECT_EQ(p.jobs[0].outputs[0].format, PictureFormat::Png);
-    EXPECT_EQ(p.jobs[1].outputs[0].format, PictureFormat::Tga);
+    EXPECT_EQ(p.jobs[0].outputs[0].format, ImageFormat::Png);
+    EXPECT_EQ(p.jobs[1].outputs[0].format, ImageFormat::Tga);
     ASSERT_EQ(p.jobs[2].outputs.size(), 2u);
-    EXPECT_EQ(p.jobs[2].outputs[0].format, PictureFormat::Ilbm);
-    EXPECT_EQ(p.jobs[2].outputs[1].format, PictureFormat::Ilbm) << "FORMAT wins over the extension";
+    EXPECT_EQ(p.jobs[2].outputs[0].format, ImageFormat::Ilbm);
+    EXPECT_EQ(p.jobs[2].outputs[1].format, ImageFormat::Ilbm) << "FORMAT wins over the extension";
     EXPECT_TRUE(p.jobs[3].outputs.empty());
 }
 

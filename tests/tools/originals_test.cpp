@@ -146,7 +146,9 @@ TEST(OriginalScripts, TheCompilingOnesRenderWithTheRexxFrontEnd) {
                 }
         double fraction = double(off) / (ours->width * ours->height);
         // marble has our own noise; only its background and colours agree (render_test checks those).
-        if (std::string(name) != "marble") EXPECT_LE(fraction, 0.02) << name;
+        if (std::string(name) != "marble") {
+            EXPECT_LE(fraction, 0.02) << name;
+        }
     }
     fs::remove_all(out);
 }
