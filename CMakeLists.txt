@@ -13,6 +13,7 @@ option(RS_NATIVE "Optimise for this machine's CPU (-march=native); results may d
 option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RS_TESTS "Build the tests" ON)
 option(RS_BENCH "Build the octree benchmark (needs Embree; tools/bench)" OFF)
+option(RS_ACCURACY "Build the speed-against-accuracy chart driver (tools/accuracy)" OFF)
 
 include(cmake/Dependencies.cmake)
 
@@ -38,7 +39,7 @@ add_subdirectory(schema)
 add_subdirectory(lib)
 add_subdirectory(rsc)
 add_subdirectory(rsrun)
-if(RS_BENCH)
+if(RS_BENCH OR RS_ACCURACY)
   add_subdirectory(bench)
 endif()
 

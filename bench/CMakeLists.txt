@@ -1,11 +1,24 @@
-# The octree benchmark (tools/bench): our octree against Embree 3 on the same rays and the same
-# triangles, brute force as a sanity check, and POV-Ray on the same mesh scene. Built only with
-# -DRS_BENCH=ON; Embree is a benchmark-only dependency.
-find_package(embree 3 CONFIG REQUIRED)
+# Benchmarks, built only on request. rs_bench_child: what the drivers share (child processes,
+# POV-Ray's timings).
+add_library(rs_bench_child STATIC child.cpp)
+target_include_directories(rs_bench_child PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(rsbench rsbench.cpp scenes.cpp embree_tracer.cpp)
-target_include_directories(rsbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rsbench PRIVATE rs_compiler rs_render rs_sceneio rs_import embree TBB::tbb)
-target_compile_definitions(rsbench PRIVATE RS_RSRUN_PATH="$<TARGET_FILE:rsrun>"
-                                           RS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-add_dependencies(rsbench rsrun)
+# The octree benchmark (tools/bench, -DRS_BENCH=ON): our octree against Embree 3 on the same
+# rays and the same triangles, brute force as a sanity check, and POV-Ray on the same mesh
+# scene. Embree is a benchmark-only dependency.
+if(RS_BENCH)
+  find_package(embree 3 CONFIG REQUIRED)
+  add_executable(rsbench rsbench.cpp scenes.cpp embree_tracer.cpp)
+  target_include_directories(rsbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(rsbench PRIVATE rs_bench_child rs_compiler rs_render rs_sceneio rs_import embree TBB::tbb)
+  target_compile_definitions(rsbench PRIVATE RS_RSRUN_PATH="$<TARGET_FILE:rsrun>"
+                                             RS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  add_dependencies(rsbench rsrun)
+endif()
+
+# Speed against accuracy (tools/accuracy, -DRS_ACCURACY=ON): rsrun's and POV-Ray's sampling
+# settings, error against render time, charted with gnuplot.
+if(RS_ACCURACY)
+  add_executable(rsaccuracy accuracy/rsaccuracy.cpp accuracy/pov_scene.cpp)
+  target_link_libraries(rsaccuracy PRIVATE rs_bench_child rs_compiler rs_render rs_sceneio rs_image CLI11::CLI11)
+endif()

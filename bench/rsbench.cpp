@@ -4,6 +4,7 @@
 // bytes per triangle for our octree and for Embree 3, brute force as a sanity check, and
 // POV-Ray 3.7 against rsrun rendering the same mesh scene. Each tracer runs in a child process
 // of its own, so peak memory is that process's (wait4).
+#include "child.h"
 #include "compiler/compiler.h"
 #include "render/camera.h"
 #include "render/geometry.h"
@@ -34,16 +35,9 @@
 #include <unistd.h>
 #include <vector>
 
-extern char** environ;
-
 namespace rs::bench {
 
 namespace {
-
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
 
 template <class T> void writeArray(const std::string& path, const std::vector<T>& v) {
     std::ofstream f(path, std::ios::binary);
@@ -185,76 +179,6 @@ int child(const std::map<std::string, std::string>& a) {
     return 0;
 }
 
-struct ChildResult {
-    bool ok = false;
-    std::map<std::string, double> values;
-    double wall = 0.0;
-    double peakMB = 0.0;
-    std::string output;
-};
-
-// Runs argv[0] with the arguments in `dir`, its stdout (and stderr) to `log`.
-ChildResult run(const std::vector<std::string>& args, const std::string& dir,
-                const std::string& log) {
-    ChildResult r;
-    std::vector<char*> argv;
-    for (const std::string& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    std::string cwd = dir;
-    std::vector<std::string> envs;
-    pid_t pid;
-    // posix_spawn has no working-directory action in glibc 2.36; the child changes directory
-    // through `sh -c 'cd dir && exec ...'`. Linux hands a child the peak RSS of the process it
-    // was spawned from, so the peak comes from GNU time, whose own child starts afresh.
-    std::string command =
-        "cd '" + cwd + "' && exec /usr/bin/time -f 'maxrss_kb %M' -o '" + log + ".rss'";
-    for (const std::string& s : args) command += " '" + s + "'";
-    const char* shell[] = {"/bin/sh", "-c", command.c_str(), nullptr};
-    double start = now();
-    int rc = posix_spawn(&pid, "/bin/sh", &actions, nullptr, const_cast<char**>(shell), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) return r;
-    int status = 0;
-    struct rusage usage {};
-    wait4(pid, &status, 0, &usage);
-    r.wall = now() - start;
-    {
-        std::ifstream rss(log + ".rss");
-        std::string word;
-        double kb = 0;
-        while (rss >> word)
-            if (word == "maxrss_kb") rss >> kb;
-        r.peakMB = kb / 1024.0;
-    }
-    r.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    r.output = text.str();
-    std::istringstream lines(r.output);
-    std::string key;
-    double value;
-    std::string line;
-    while (std::getline(lines, line)) {
-        std::istringstream ls(line);
-        if (ls >> key >> value) r.values[key] = value;
-    }
-    return r;
-}
-
-// POV-Ray's own "Parse Time" etc. in seconds, from its statistics.
-double povTime(const std::string& output, const std::string& what) {
-    size_t at = output.find(what);
-    if (at == std::string::npos) return NAN;
-    size_t open = output.find('(', at), close = output.find(" seconds)", at);
-    if (open == std::string::npos || close == std::string::npos) return NAN;
-    return std::atof(output.substr(open + 1, close - open - 1).c_str());
-}
-
 struct Row {
     std::string scene, tool;
     uint64_t triangles = 0, spheres = 0;
@@ -263,13 +187,6 @@ struct Row {
     double bytesPerTriangle = NAN, primaryRatio = NAN, shadowRatio = NAN, wallS = NAN;
     std::string note;
 };
-
-std::string fmt(double v, int digits = 2) {
-    if (std::isnan(v)) return "-";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
 
 struct Options {
     std::string self, out = "bench-results", csv;

@@ -19,7 +19,7 @@ scene::Job jobFor(uint32_t width, uint32_t height, const scene::Camera& camera) 
     job.camera = camera;
     job.right = width - 1;
     job.bottom = height - 1;
-    job.outputs.push_back({"rsrun.png", scene::PictureFormat::Png});
+    job.outputs.push_back({"rsrun.png", ImageFormat::Png});
     return job;
 }
 
@@ -116,7 +116,7 @@ std::optional<BenchScene> nffScene(const std::string& path, std::string* error) 
     for (const import::Sphere& sp : imported->spheres)
         g.spheres.push_back({sp.center, sp.radius, sp.surface});
     for (const import::Plane& p : imported->planes)
-        s.planes.push_back({p.point, p.normal, p.surface});
+        s.planes.push_back({p.point, p.normal, p.surface, std::nullopt});
     for (const import::Light& l : imported->lights) {
         scene::Light light;
         light.position = l.position;
