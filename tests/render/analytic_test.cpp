@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "spec_camera.h"
 #include "test_support.h"
 
 namespace rs {
@@ -13,25 +14,7 @@ namespace {
 
 using glm::dvec3;
 
-// RayStorm's camera, rederived: ray through camera coordinate (x, y), y up from the bottom.
-struct SpecCamera {
-    dvec3 eye, corner, sx, sy;
-    uint32_t height;
-    SpecCamera(dvec3 pos, dvec3 look, dvec3 up, double fx, double fy, uint32_t w, uint32_t h)
-        : eye(pos), height(h) {
-        dvec3 dir = look - pos;
-        double l = glm::length(dir);
-        dvec3 i = glm::normalize(glm::cross(dir / l, up));
-        dvec3 j = glm::normalize(glm::cross(i, dir / l));
-        sx = -(2 * l * std::tan(glm::radians(fx) / 2) / w) * i;
-        sy = (2 * l * std::tan(glm::radians(fy) / 2) / h) * j;
-        corner = dir - 0.5 * w * sx - 0.5 * h * sy;
-    }
-    dvec3 direction(uint32_t column, uint32_t row) const {
-        double y = double(height) - 1 - row;
-        return glm::normalize(corner + double(column) * sx + y * sy);
-    }
-};
+using test::SpecCamera;
 
 // Nearest positive hit of a ray with a sphere, and how far the ray passes from its rim
 // (negative inside), so pixels too close to a silhouette can be left out.

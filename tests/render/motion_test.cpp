@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render/renderer.h"
+#include "spec_camera.h"
 #include "test_support.h"
 
 namespace rs {
@@ -27,13 +28,7 @@ Image renderAt(const std::string& script, std::optional<double> from = {}, std::
 
 // Where spec 5.1's camera puts a point: camera coordinates (x right, y up from the bottom).
 glm::dvec2 project(dvec3 eye, dvec3 look, dvec3 up, double fx, double fy, int w, int h, dvec3 p) {
-    dvec3 dir = look - eye;
-    double l = glm::length(dir);
-    dvec3 d = dir / l, i = glm::normalize(glm::cross(d, up)), j = glm::normalize(glm::cross(i, d));
-    dvec3 sx = -(2 * l * std::tan(glm::radians(fx) / 2) / w) * i, sy = (2 * l * std::tan(glm::radians(fy) / 2) / h) * j;
-    dvec3 v = p - eye;
-    double scale = l / glm::dot(v, d); // v·scale = dir + a·sx + b·sy
-    return {w / 2.0 + glm::dot(v * scale, sx) / glm::dot(sx, sx), h / 2.0 + glm::dot(v * scale, sy) / glm::dot(sy, sy)};
+    return test::SpecCamera(eye, look, up, fx, fy, w, h).project(p);
 }
 
 const char* kMover = R"(
@@ -85,15 +80,11 @@ STARTRENDER FROM 0 TO 1
     Image img = renderAt(scene, {}, {}, &stats);
     const int w = 160, h = 40, row = 20;
     const dvec3 eye(0, 0, -30);
+    const test::SpecCamera camera(eye, dvec3(0, 0, 0), dvec3(0, 1, 0), 30, 7.5, w, h);
     int lit = 0;
     for (int x = 0; x < w; ++x) {
         // The pixel's ray against the sphere at each of the 64 times.
-        double cy = h - 1 - row;
-        dvec3 look(0, 0, 0), up(0, 1, 0), dir = look - eye;
-        double l = glm::length(dir);
-        dvec3 d = dir / l, i = glm::normalize(glm::cross(d, up)), j = glm::normalize(glm::cross(i, d));
-        dvec3 sx = -(2 * l * std::tan(glm::radians(15.0)) / w) * i, sy = (2 * l * std::tan(glm::radians(3.75)) / h) * j;
-        dvec3 ray = glm::normalize(dir - 0.5 * w * sx - 0.5 * h * sy + double(x) * sx + cy * sy);
+        dvec3 ray = camera.direction(x, row);
         int hits = 0;
         for (int k = 0; k < 64; ++k) {
             dvec3 c(-3 + 6.0 * k / 63, 0, 0);

@@ -8,6 +8,7 @@
 
 #include "base/files.h"
 #include "image/compare.h"
+#include "spec_camera.h"
 #include "test_support.h"
 
 namespace rs {
@@ -16,23 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using glm::dvec3;
 
-struct SpecCamera {
-    dvec3 eye, corner, sx, sy;
-    uint32_t height;
-    SpecCamera(dvec3 pos, dvec3 look, dvec3 up, double fx, double fy, uint32_t w, uint32_t h)
-        : eye(pos), height(h) {
-        dvec3 dir = look - pos;
-        double l = glm::length(dir);
-        dvec3 i = glm::normalize(glm::cross(dir / l, up));
-        dvec3 j = glm::normalize(glm::cross(i, dir / l));
-        sx = -(2 * l * std::tan(glm::radians(fx) / 2) / w) * i;
-        sy = (2 * l * std::tan(glm::radians(fy) / 2) / h) * j;
-        corner = dir - 0.5 * w * sx - 0.5 * h * sy;
-    }
-    dvec3 direction(uint32_t column, uint32_t row) const {
-        return glm::normalize(corner + double(column) * sx + (double(height) - 1 - row) * sy);
-    }
-};
+using test::SpecCamera;
 
 int channelError(const Image& img, uint32_t x, uint32_t y, const uint8_t* expected) {
     const uint8_t* p = img.pixel(x, y);
