@@ -66,7 +66,6 @@ struct Measurement {
 
 struct Family {
     std::string renderer;        // "rsrun" or "povray"
-    std::string firstName, secondName;
     std::vector<Measurement> runs;
     double referenceSeconds = 0.0;
     std::string referenceDescription;
@@ -173,8 +172,6 @@ class Runner {
         progress.step();
         writeOrDie(dir + "/reference.png", reference);
         r.ours.renderer = "rsrun";
-        r.ours.firstName = "ANTIALIAS";
-        r.ours.secondName = "DISTRIB SOFTSHADOW";
         r.ours.referenceSeconds = stats.seconds;
         r.ours.referenceDescription = "rsrun --reference " + std::to_string(o_.referenceSide) + " (" +
                                       std::to_string(o_.referenceSide * o_.referenceSide) +
@@ -290,8 +287,6 @@ class Runner {
         bool blur = dof(scene);
         Family f;
         f.renderer = "povray";
-        f.firstName = blur ? "blur_samples n²" : "+AM2 +R (adaptive antialiasing depth)";
-        f.secondName = "area_light n×n adaptive 1";
 
         PovSampling refSampling{o_.povReferenceArea, false, o_.povReferenceBlur};
         std::vector<std::string> refAa{"+AM1", "+A0.0", "+R" + std::to_string(o_.povReferenceDepth), "+J1.0"};
