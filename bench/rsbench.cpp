@@ -397,7 +397,7 @@ class Bench {
     }
 
     void bruteForce(const BenchScene& b, const fb::Scene& scene, const RaySet& rays) {
-        render::SceneGeometry octree(scene), brute(scene, {false, true});
+        render::SceneGeometry octree(scene), brute(scene, {.octree = false});
         size_t n = std::min<size_t>(rays.primary.size(), 20'000), differ = 0;
         render::TraceCounters c;
         double t0 = now();

@@ -15,6 +15,12 @@
 #include <emmintrin.h>
 #include <xmmintrin.h>
 #define RS_GEOMETRY_SSE2 1
+// The same kernels compiled for AVX2 in a region of their own (GCC's target pragma) and chosen
+// at run time, so the default build still runs on any x86-64.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#include <immintrin.h>
+#define RS_GEOMETRY_AVX2 1
+#endif
 #endif
 
 namespace rs::render {
@@ -57,7 +63,7 @@ constexpr std::array<std::array<uint8_t, 256>, 8> kFrontToBack = [] {
 }();
 
 inline int highestBit(uint32_t m) {
-    return 31 - __builtin_clz(m);
+    return 31 ^ __builtin_clz(m); // one bsr
 }
 
 } // namespace
@@ -289,9 +295,19 @@ bool leafScalar(const GroupQuery& q, RefRange range, const RayData& r, float tMi
 // waiting siblings per level, and a ray visits no more cells than a line meets in a grid of
 // 2^kMaxDepth cells a side, whatever the cells say.
 inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t info, uint32_t cellCount) {
-    uint32_t count = octree::kBitCount[info & 0xFFu];
-    return level < octree::kMaxDepth && first <= cellCount && count <= cellCount - first;
+    uint64_t end = uint64_t{first} + octree::kBitCount[info & 0xFFu];
+    return level < octree::kMaxDepth && end <= cellCount;
 }
+
+// A walk's counts, kept in registers and added to the thread's counters when it ends.
+struct Tally {
+    TraceCounters& counters;
+    uint64_t visits = 0, tests = 0;
+    ~Tally() {
+        counters.nodeVisits += visits;
+        counters.primitiveTests += tests;
+    }
+};
 
 // The ray's interval in a group's root cube, per axis in front-to-back order: t0 where it crosses
 // the near face, t1 the far face, and the widening that keeps the walk conservative.
@@ -318,240 +334,33 @@ inline bool rootInterval(const GroupView& gv, const RayData& r, float tMin, floa
 }
 
 #ifdef RS_GEOMETRY_SSE2
+namespace sse2 {
+#include "render/geometry_simd.inc"
+} // namespace sse2
+#endif
 
-inline __m128 blend(__m128 mask, __m128 a, __m128 b) {
-    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-}
+#ifdef RS_GEOMETRY_AVX2
+#pragma GCC push_options
+#pragma GCC target("avx2,bmi,bmi2,lzcnt,popcnt")
+namespace avx2 {
+#include "render/geometry_simd.inc"
+} // namespace avx2
+#pragma GCC pop_options
+#endif
 
-template <int Axis> inline __m128 pick(__m128 x, __m128 y, __m128 z) {
-    return Axis == 0 ? x : Axis == 1 ? y : z;
-}
-
-// One vertex as a vector: 16 bytes at once, except for the last vertex of the array, whose
-// fourth float would lie past its end.
-inline __m128 loadVertex(const GroupQuery& q, uint32_t v) {
-    const float* p = q.vertex(v);
-    return v + 1 < q.view.vertices.size() ? _mm_loadu_ps(p) : _mm_setr_ps(p[0], p[1], p[2], 0.0f);
-}
-
-// The three vertices of four triangles, transposed to one vector per coordinate, each minus
-// the ray origin; Kz is the ray's dominant axis, kx and ky follow it.
-template <int Kz>
-inline void gather4(const GroupQuery& q, const uint32_t* refs, int n, const RayData& r,
-                    __m128 out[3][3]) {
-    constexpr int Kx = (Kz + 1) % 3, Ky = (Kx + 1) % 3;
-    const fb::Triangle* t[4];
-    for (int i = 0; i < 4; ++i) t[i] = &q.view.triangles[refs[i < n ? i : 0] - q.sphereCount];
-    for (int v = 0; v < 3; ++v) {
-        auto index = [&](int i) { return v == 0 ? t[i]->v0() : v == 1 ? t[i]->v1() : t[i]->v2(); };
-        __m128 x = loadVertex(q, index(0)), y = loadVertex(q, index(1)),
-               z = loadVertex(q, index(2)), w = loadVertex(q, index(3));
-        _MM_TRANSPOSE4_PS(x, y, z, w);
-        out[v][0] = _mm_sub_ps(pick<Kx>(x, y, z), _mm_set1_ps(r.origin[Kx]));
-        out[v][1] = _mm_sub_ps(pick<Ky>(x, y, z), _mm_set1_ps(r.origin[Ky]));
-        out[v][2] = _mm_sub_ps(pick<Kz>(x, y, z), _mm_set1_ps(r.origin[Kz]));
-    }
-}
-
-// Four triangles at once, with exactly the scalar test's operations per lane, so each lane's
-// result is bit-identical to hitTriangle's; lanes that need the double-precision edge rule
-// go through hitTriangle itself.
-template <bool AnyHit>
-bool triangles4(const GroupQuery& q, const uint32_t* refs, int n, const RayData& r, float tMin,
-                Nearest& best) {
-    __m128 p[3][3];
-    switch (r.kz) {
-    case 0:
-        gather4<0>(q, refs, n, r, p);
-        break;
-    case 1:
-        gather4<1>(q, refs, n, r, p);
-        break;
-    default:
-        gather4<2>(q, refs, n, r, p);
-        break;
-    }
-    const __m128 sx = _mm_set1_ps(r.sx), sy = _mm_set1_ps(r.sy), sz = _mm_set1_ps(r.sz);
-    __m128 akx = p[0][0], aky = p[0][1], akz = p[0][2];
-    __m128 bkx = p[1][0], bky = p[1][1], bkz = p[1][2];
-    __m128 ckx = p[2][0], cky = p[2][1], ckz = p[2][2];
-    __m128 ax = _mm_sub_ps(akx, _mm_mul_ps(sx, akz)), ay = _mm_sub_ps(aky, _mm_mul_ps(sy, akz));
-    __m128 bx = _mm_sub_ps(bkx, _mm_mul_ps(sx, bkz)), by = _mm_sub_ps(bky, _mm_mul_ps(sy, bkz));
-    __m128 cx = _mm_sub_ps(ckx, _mm_mul_ps(sx, ckz)), cy = _mm_sub_ps(cky, _mm_mul_ps(sy, ckz));
-    __m128 u = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
-    __m128 v = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
-    __m128 w = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
-    const __m128 zero = _mm_setzero_ps();
-    int onEdge = _mm_movemask_ps(
-        _mm_or_ps(_mm_cmpeq_ps(u, zero), _mm_or_ps(_mm_cmpeq_ps(v, zero), _mm_cmpeq_ps(w, zero))));
-    __m128 anyNegative =
-        _mm_or_ps(_mm_cmplt_ps(u, zero), _mm_or_ps(_mm_cmplt_ps(v, zero), _mm_cmplt_ps(w, zero)));
-    __m128 anyPositive =
-        _mm_or_ps(_mm_cmpgt_ps(u, zero), _mm_or_ps(_mm_cmpgt_ps(v, zero), _mm_cmpgt_ps(w, zero)));
-    __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
-    __m128 tScaled = _mm_add_ps(
-        _mm_add_ps(_mm_mul_ps(u, _mm_mul_ps(sz, akz)), _mm_mul_ps(v, _mm_mul_ps(sz, bkz))),
-        _mm_mul_ps(w, _mm_mul_ps(sz, ckz)));
-    __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), det);
-    __m128 t = _mm_mul_ps(tScaled, inv);
-    // t > tMin and finite (|t| < ∞ also rejects NaN).
-    const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
-    __m128 ok = _mm_andnot_ps(_mm_and_ps(anyNegative, anyPositive), _mm_cmpneq_ps(det, zero));
-    ok = _mm_and_ps(ok, _mm_cmpgt_ps(t, _mm_set1_ps(tMin)));
-    ok = _mm_and_ps(ok, _mm_cmplt_ps(_mm_and_ps(t, absMask), _mm_set1_ps(INFINITY)));
-    int hits = _mm_movemask_ps(ok) & ~onEdge & ((1 << n) - 1);
-    onEdge &= (1 << n) - 1;
-    if (!(hits | onEdge)) return false;
-    alignas(16) float ts[4], b1s[4], b2s[4];
-    _mm_store_ps(ts, t);
-    _mm_store_ps(b1s, _mm_mul_ps(v, inv));
-    _mm_store_ps(b2s, _mm_mul_ps(w, inv));
-    for (int i = 0; i < n; ++i) {
-        bool done = false;
-        if (hits & (1 << i))
-            done = offerTriangle<AnyHit>(q, refs[i], ts[i], b1s[i], b2s[i], best);
-        else if (onEdge & (1 << i))
-            done = testTriangle<AnyHit>(q, refs[i], r, tMin, best);
-        if (AnyHit && done) return true;
-    }
-    return false;
-}
-
-template <bool AnyHit>
-bool leafSse(const GroupQuery& q, RefRange range, const RayData& r, float tMin, Nearest& best) {
-    uint32_t batch[4];
-    int n = 0;
-    for (uint32_t i = 0; i < range.count; ++i) {
-        uint32_t ref = range[i];
-        if (ref == q.excluded || ref >= q.primitives) continue;
-        if (ref < q.sphereCount) {
-            if (testSphere<AnyHit>(q, ref, r, tMin, best) && AnyHit) return true;
-            continue;
-        }
-        batch[n++] = ref;
-        if (n == 4) {
-            if (triangles4<AnyHit>(q, batch, 4, r, tMin, best) && AnyHit) return true;
-            n = 0;
-        }
-    }
-    if (n == 1) return testTriangle<AnyHit>(q, batch[0], r, tMin, best) && AnyHit;
-    if (n > 1) return triangles4<AnyHit>(q, batch, n, r, tMin, best) && AnyHit;
-    return false;
-}
-
-// The octree walk with SSE2 (Revelles et al. 2000, eight children at once): a cell carries the
-// ray's plane crossings t0 (near faces) and t1 (far faces); the split planes are crossed at
-// (t0 + t1) / 2, which gives all eight children's intervals in two vectors, with lanes in
-// front-to-back order (lane k is child k ^ signMask). The nearest child met is walked next,
-// the others wait on the stack far to near.
-template <bool AnyHit>
-bool walkSse(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
-             TraceCounters& counters) {
-    const GroupView& gv = q.view;
-    RootInterval root;
-    if (!rootInterval(gv, r, tMin, best.t, root)) return false;
-    struct alignas(16) Entry {
-        __m128 t0, t1;
-        float entry;
-        uint32_t cell;
-        uint32_t level;
-    };
-    Entry stack[kStackSize];
-    int top = 0;
-    const __m128 half = _mm_set1_ps(0.5f);
-    const __m128 widen = _mm_setr_ps(root.widen[0], root.widen[1], root.widen[2], 0.0f);
-    const __m128 tMin4 = _mm_set1_ps(tMin);
-    // Lane masks of the far half along each axis, per front-to-back child number k.
-    static constexpr uint32_t kAll = 0xFFFFFFFFu;
-    alignas(16) static constexpr uint32_t kFar[8][4] = {
-        {0, 0, 0, 0},    {kAll, 0, 0, 0},    {0, kAll, 0, 0},    {kAll, kAll, 0, 0},
-        {0, 0, kAll, 0}, {kAll, 0, kAll, 0}, {0, kAll, kAll, 0}, {kAll, kAll, kAll, 0}};
-    const uint8_t* order = kFrontToBack[r.signMask].data();
-    const fb::OctreeCell* cells = gv.cells.data();
-    const uint32_t* refs = gv.refs.data();
-    const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
-    const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
-
-    Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
-              _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f), root.entry, 0, 0};
-    while (true) {
-        if (cur.entry <= best.t) {
-            ++counters.nodeVisits;
-            const fb::OctreeCell& cell = cells[cur.cell];
-            uint32_t first = cell.first(), info = cell.info();
-            if (!octree::isInner(info)) {
-                // Checked here rather than when the file is opened (see inSafeRange).
-                if (first <= refCount && info <= refCount - first) {
-                    counters.primitiveTests += info;
-                    if (leafSse<AnyHit>(q, {refs, first, info}, r, tMin, best) && AnyHit)
-                        return true;
-                }
-            } else if (childrenInRange(cur.level, first, info, cellCount)) {
-                // The children are read next; fetch their block while their intervals are worked
-                // out.
-                _mm_prefetch(reinterpret_cast<const char*>(cells + first), _MM_HINT_T0);
-                __m128 t0 = cur.t0, t1 = cur.t1;
-                __m128 tm = _mm_mul_ps(_mm_add_ps(t0, t1), half);
-                __m128 nearIn = _mm_sub_ps(t0, widen), farIn = _mm_sub_ps(tm, widen);
-                __m128 nearOut = _mm_add_ps(tm, widen), farOut = _mm_add_ps(t1, widen);
-                __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
-                __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
-                enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
-                __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
-                                          _mm_set1_ps(best.t));
-                leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
-                __m128 enterNear =
-                    _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                __m128 enterFar =
-                    _mm_max_ps(_mm_shuffle_ps(farIn, farIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                __m128 leaveNear =
-                    _mm_min_ps(_mm_shuffle_ps(nearOut, nearOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                __m128 leaveFar =
-                    _mm_min_ps(_mm_shuffle_ps(farOut, farOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                uint32_t mask = info & 0xFFu;
-                uint32_t met =
-                    static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(enterNear, leaveNear)) |
-                                          (_mm_movemask_ps(_mm_cmple_ps(enterFar, leaveFar)) << 4));
-                met &= order[mask];
-                if (met) {
-                    alignas(16) float enterT[8];
-                    _mm_store_ps(enterT, enterNear);
-                    _mm_store_ps(enterT + 4, enterFar);
-                    int nearest = __builtin_ctz(met);
-                    met &= met - 1;
-                    while (met) {
-                        int k = highestBit(met);
-                        met &= ~(1u << k);
-                        __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[k]));
-                        uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
-                        stack[top++] = {blend(far, tm, t0), blend(far, t1, tm), enterT[k],
-                                        first + octree::childSlot(mask, child), cur.level + 1};
-                    }
-                    __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[nearest]));
-                    uint32_t child = static_cast<uint32_t>(nearest) ^ r.signMask;
-                    cur = {blend(far, tm, t0), blend(far, t1, tm), enterT[nearest],
-                           first + octree::childSlot(mask, child), cur.level + 1};
-                    continue;
-                }
-            }
-        }
-        if (top == 0) return false;
-        cur = stack[--top];
-    }
-}
-
-#endif // RS_GEOMETRY_SSE2
-
-// The portable walk: the same operations as walkSse, one lane at a time.
+// The portable walk: the same operations as the SIMD walk (geometry_simd.inc), one lane at a
+// time.
 template <bool AnyHit>
 bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                 TraceCounters& counters) {
     const GroupView& gv = q.view;
     RootInterval root;
     if (!rootInterval(gv, r, tMin, best.t, root)) return false;
+    Tally tally{counters};
     struct Entry {
         float t0[3], t1[3];
         float entry;
+        float reach; // the least entry of this and every entry below it on the stack
         uint32_t cell;
         uint32_t level;
     };
@@ -561,18 +370,21 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
     Entry cur{{root.t0[0], root.t0[1], root.t0[2]},
               {root.t1[0], root.t1[1], root.t1[2]},
               root.entry,
+              0.0f,
               0,
               0};
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
     const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
+    // Every cell walked starts no later than the nearest hit so far: the root and a child met
+    // by the ray before it, or one taken from the stack after the same test.
     while (true) {
-        if (cur.entry <= best.t) {
-            ++counters.nodeVisits;
+        {
+            ++tally.visits;
             const fb::OctreeCell& cell = gv.cells[cur.cell];
             uint32_t first = cell.first(), info = cell.info();
             if (!octree::isInner(info)) {
                 if (first <= refCount && info <= refCount - first) {
-                    counters.primitiveTests += info;
+                    tally.tests += info;
                     if (leafScalar<AnyHit>(q, {gv.refs.data(), first, info}, r, tMin, best) &&
                         AnyHit)
                         return true;
@@ -611,20 +423,31 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
                         e.level = cur.level + 1;
                         return e;
                     };
-                    int nearest = __builtin_ctz(met);
-                    met &= met - 1;
+                    // First the child holding the entry point, as in the SIMD walk.
+                    uint32_t k0 = 0;
+                    for (int a = 0; a < 3; ++a)
+                        if (tm[a] < cur.entry) k0 |= 1u << a;
+                    int nearest = (met >> k0) & 1u ? static_cast<int>(k0) : __builtin_ctz(met);
+                    float nearestEntry = (met >> k0) & 1u ? cur.entry : enterT[nearest];
+                    met &= ~(1u << nearest);
                     while (met) {
                         int k = highestBit(met);
                         met &= ~(1u << k);
-                        stack[top++] = childEntry(k);
+                        Entry e = childEntry(k);
+                        e.reach = top ? minps(e.entry, stack[top - 1].reach) : e.entry;
+                        stack[top++] = e;
                     }
                     cur = childEntry(nearest);
+                    cur.entry = nearestEntry;
                     continue;
                 }
             }
         }
-        if (top == 0) return false;
-        cur = stack[--top];
+        do {
+            // Every waiting cell starts beyond the nearest hit: none can hold a nearer one.
+            if (top == 0 || stack[top - 1].reach > best.t) return false;
+            cur = stack[--top];
+        } while (cur.entry > best.t);
     }
 }
 
@@ -649,7 +472,13 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
         for (int32_t a : planeActors_) moves_ = moves_ || a >= 0;
     }
 #ifdef RS_GEOMETRY_SSE2
-    simd_ = options.simd;
+    if (options.kernels >= Kernels::Sse2) kernels_ = Kernels::Sse2;
+#endif
+#ifdef RS_GEOMETRY_AVX2
+    if (options.kernels >= Kernels::Avx2 && __builtin_cpu_supports("avx2") &&
+        __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") &&
+        __builtin_cpu_supports("lzcnt") && __builtin_cpu_supports("popcnt"))
+        kernels_ = Kernels::Avx2;
 #endif
     if (scene.groups())
         for (const fb::Group* g : *scene.groups()) {
@@ -713,23 +542,27 @@ bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId
         uint32_t primitives = static_cast<uint32_t>(gv.spheres.size() + gv.triangles.size());
         GroupQuery q{gv,     g,     sphereCount, primitives, excluded, uint64_t{g + 1} << 32,
                      opaque, best.t};
+        // Without an octree (or asked to do without one), every primitive of the group.
+        bool walk = useOctree_ && gv.octreeBuilt;
+        RefRange all{nullptr, 0, primitives};
+        if (!walk) counters.primitiveTests += all.count;
         bool done;
-        if (!useOctree_ || !gv.octreeBuilt) {
-            RefRange all{nullptr, 0, primitives};
-            counters.primitiveTests += all.count;
-#ifdef RS_GEOMETRY_SSE2
-            if (simd_)
-                done = leafSse<AnyHit>(q, all, r, tMin, best);
-            else
+        switch (kernels_) {
+#ifdef RS_GEOMETRY_AVX2
+        case Kernels::Avx2:
+            done = walk ? avx2::walk<AnyHit>(q, r, tMin, best, counters)
+                        : avx2::leaf<AnyHit>(q, all, r, tMin, best);
+            break;
 #endif
-                done = leafScalar<AnyHit>(q, all, r, tMin, best);
-        } else {
 #ifdef RS_GEOMETRY_SSE2
-            if (simd_)
-                done = walkSse<AnyHit>(q, r, tMin, best, counters);
-            else
+        case Kernels::Sse2:
+            done = walk ? sse2::walk<AnyHit>(q, r, tMin, best, counters)
+                        : sse2::leaf<AnyHit>(q, all, r, tMin, best);
+            break;
 #endif
-                done = walkScalar<AnyHit>(q, r, tMin, best, counters);
+        default:
+            done = walk ? walkScalar<AnyHit>(q, r, tMin, best, counters)
+                        : leafScalar<AnyHit>(q, all, r, tMin, best);
         }
         if (AnyHit && done) return true;
     }

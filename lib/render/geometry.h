@@ -104,9 +104,17 @@ struct TraceCounters {
     uint64_t primitiveTests = 0;
 };
 
+// The intersection kernels. All of them give the same hits bit for bit.
+enum class Kernels : uint8_t {
+    Portable, // scalar C++
+    Sse2,     // four lanes at once; any x86-64
+    Avx2,     // the same, encoded for AVX2 with BMI; chosen where the processor has them
+};
+
 struct GeometryOptions {
     bool octree = true; // false: test every primitive of every group (the brute-force reference)
-    bool simd = true;   // false: the portable scalar kernels, which give the same hits bit for bit
+    // The fastest kernels to use; the build and the processor may offer only slower ones.
+    Kernels kernels = Kernels::Avx2;
 };
 
 struct RayData;
@@ -137,8 +145,8 @@ class SceneGeometry {
     // Whether any geometry is moved by an actor.
     bool moves() const { return moves_; }
 
-    // Whether the SSE2 kernels run (the default build on x86-64) or the portable ones.
-    bool simd() const { return simd_; }
+    // The kernels that run: the fastest of those asked for that the build and processor have.
+    Kernels kernels() const { return kernels_; }
 
   private:
     template <bool AnyHit>
@@ -152,7 +160,7 @@ class SceneGeometry {
     bool moves_ = false;
     std::vector<GroupView> groups_;
     bool useOctree_ = true;
-    bool simd_ = false;
+    Kernels kernels_ = Kernels::Portable;
 };
 
 template <class T> std::span<const T> spanOf(const flatbuffers::Vector<const T*>* v) {

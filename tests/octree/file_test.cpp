@@ -54,7 +54,7 @@ std::vector<fb::OctreeCell> chain(uint32_t depth) {
 // random points of the triangle.
 size_t traceSome(const sceneio::SceneFile& file, int rays) {
     render::SceneGeometry g(*file.root().scenes()->Get(0));
-    render::SceneGeometry scalar(*file.root().scenes()->Get(0), {true, false});
+    render::SceneGeometry scalar(*file.root().scenes()->Get(0), {true, render::Kernels::Portable});
     std::mt19937 rng(1);
     size_t hits = 0;
     for (int i = 0; i < rays; ++i) {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <random>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -18,6 +19,7 @@ namespace rs {
 namespace {
 
 using render::GeometryOptions;
+using render::Kernels;
 using render::Hit;
 using render::PrimitiveId;
 using render::Ray;
@@ -92,11 +94,13 @@ void expectSameHits(const std::vector<const SceneGeometry*>& geometries, size_t 
     if (hits) *hits = found.load();
 }
 
+// The fastest kernels this machine has (AVX2 on most), SSE2 and the portable ones.
 struct Geometries {
-    SceneGeometry octreeSse, octreeScalar, bruteSse, bruteScalar;
+    SceneGeometry octreeFast, octreeSse2, octreeScalar, bruteFast, bruteScalar;
     explicit Geometries(const fb::Scene& s)
-        : octreeSse(s, {true, true}), octreeScalar(s, {true, false}), bruteSse(s, {false, true}),
-          bruteScalar(s, {false, false}) {}
+        : octreeFast(s, {true, Kernels::Avx2}), octreeSse2(s, {true, Kernels::Sse2}),
+          octreeScalar(s, {true, Kernels::Portable}), bruteFast(s, {false, Kernels::Avx2}),
+          bruteScalar(s, {false, Kernels::Portable}) {}
 };
 
 TEST(OctreeTrace, RandomRaysFindTheSameNearestHitAsBruteForce) {
@@ -108,7 +112,7 @@ TEST(OctreeTrace, RandomRaysFindTheSameNearestHitAsBruteForce) {
     const size_t rays = 1'000'000 / kScale;
     uint64_t hits = 0;
     expectSameHits(
-        {&g.bruteSse, &g.octreeSse}, rays,
+        {&g.bruteFast, &g.octreeFast}, rays,
         [](size_t i, std::mt19937& rng) {
             glm::vec3 o = test::randomInBox(rng, glm::vec3(i % 3 ? -1.3f : -6.0f),
                                             glm::vec3(i % 3 ? 1.3f : 6.0f));
@@ -121,16 +125,19 @@ TEST(OctreeTrace, RandomRaysFindTheSameNearestHitAsBruteForce) {
     EXPECT_GT(hits, rays / 2) << "most rays should hit something";
 }
 
-TEST(OctreeTrace, PortableKernelsGiveTheSameHitsAsSse) {
+TEST(OctreeTrace, EveryKernelGivesTheSameHits) {
     std::mt19937 rng(2);
     auto file = test::compileGroup(test::randomSoup(rng, 300, 30));
     Geometries g(test::sceneOf(file));
 #if defined(__SSE2__)
-    EXPECT_TRUE(g.octreeSse.simd());
+    EXPECT_EQ(g.octreeSse2.kernels(), Kernels::Sse2);
+    EXPECT_GE(g.octreeFast.kernels(), Kernels::Sse2);
+    if (g.octreeFast.kernels() != Kernels::Avx2)
+        std::cout << "[   NOTE   ] this processor has no AVX2: its kernels are not compared\n";
 #endif
-    EXPECT_FALSE(g.octreeScalar.simd());
-    expectSameHits({&g.octreeSse, &g.octreeScalar, &g.bruteScalar}, 200'000 / kScale,
-                   [](size_t, std::mt19937& rng) {
+    EXPECT_EQ(g.octreeScalar.kernels(), Kernels::Portable);
+    expectSameHits({&g.octreeFast, &g.octreeSse2, &g.octreeScalar, &g.bruteScalar},
+                   200'000 / kScale, [](size_t, std::mt19937& rng) {
                        glm::vec3 o = test::randomInBox(rng, glm::vec3(-2), glm::vec3(2));
                        return Ray{o, test::randomDirection(rng)};
                    });
@@ -144,17 +151,18 @@ TEST(OctreeTrace, SegmentsAndExclusionMatchBruteForce) {
     for (int i = 0; i < 100'000 / kScale; ++i) {
         Ray r{test::randomInBox(rng, glm::vec3(-1.5f), glm::vec3(1.5f)),
               test::randomDirection(rng)};
-        Probe first = probe(g.bruteSse, r);
+        Probe first = probe(g.bruteFast, r);
         if (!first.found) continue;
         // The next hit beyond the first, without the first primitive, and a segment ending
         // exactly at the first hit (which must not find it).
         float tMin = first.hit.t * 0.5f, tMax = first.hit.t;
-        Probe a = probe(g.octreeSse, r, 0.0f, kInf, first.hit.primitive);
-        Probe b = probe(g.bruteSse, r, 0.0f, kInf, first.hit.primitive);
-        Probe c = probe(g.octreeSse, r, tMin, tMax);
-        Probe d = probe(g.bruteSse, r, tMin, tMax);
+        Probe a = probe(g.octreeFast, r, 0.0f, kInf, first.hit.primitive);
+        Probe b = probe(g.bruteFast, r, 0.0f, kInf, first.hit.primitive);
+        Probe c = probe(g.octreeFast, r, tMin, tMax);
+        Probe d = probe(g.bruteFast, r, tMin, tMax);
         Probe e = probe(g.octreeScalar, r, tMin, tMax);
-        if (!same(a, b) || !same(c, d) || !same(c, e)) ++mismatches;
+        Probe f = probe(g.octreeSse2, r, tMin, tMax);
+        if (!same(a, b) || !same(c, d) || !same(c, e) || !same(c, f)) ++mismatches;
         EXPECT_FALSE(c.found && c.hit.primitive == first.hit.primitive);
     }
     EXPECT_EQ(mismatches, 0u);
@@ -179,20 +187,21 @@ TEST(OctreeTrace, OccludedAgreesWithTheNearestHits) {
         Ray r{from, (to - from) / dist};
         TraceCounters c;
         // Every hit on the segment in order; blocked when one of them is opaque.
-        bool expectAny = probe(g.bruteSse, r, 0.0f, dist).found;
+        bool expectAny = probe(g.bruteFast, r, 0.0f, dist).found;
         bool expectOpaque = false;
         float tMin = 0.0f;
         while (true) {
-            Probe p = probe(g.bruteSse, r, tMin, dist);
+            Probe p = probe(g.bruteFast, r, tMin, dist);
             if (!p.found) break;
-            if (opaque[surfaceOf(g.bruteSse, r, p.hit)]) {
+            if (opaque[surfaceOf(g.bruteFast, r, p.hit)]) {
                 expectOpaque = true;
                 break;
             }
             tMin = p.hit.t;
         }
         blocked += expectOpaque;
-        for (const SceneGeometry* geo : {&g.octreeSse, &g.octreeScalar, &g.bruteScalar}) {
+        for (const SceneGeometry* geo :
+             {&g.octreeFast, &g.octreeSse2, &g.octreeScalar, &g.bruteScalar}) {
             if (geo->occluded(r, 0.0f, dist, {}, {}, c) != expectAny) ++mismatches;
             if (geo->occluded(r, 0.0f, dist, {}, opaque, c) != expectOpaque) ++mismatches;
         }
@@ -230,14 +239,14 @@ TEST(OctreeTrace, ClosedMeshHasNoHolesAtVerticesAndEdges) {
                 target = a + s * (b - a);
             }
             Ray r{o, glm::normalize(target - o)};
-            Probe p = probe(g.octreeSse, r);
+            Probe p = probe(g.octreeFast, r);
             if (!p.found) ++escapes;
             if (i % 10 == 0) {
                 Probe q = probe(g.octreeScalar, r);
                 if (!q.found) ++scalarEscapes;
                 if (!same(q, p)) ++mismatches;
             }
-            if (i % 50 == 0 && !same(probe(g.bruteSse, r), p)) ++mismatches;
+            if (i % 50 == 0 && !same(probe(g.bruteFast, r), p)) ++mismatches;
         }
     });
     EXPECT_EQ(escapes.load(), 0u);
@@ -293,7 +302,7 @@ TEST(OctreeTrace, RaysAlongCellPlanesAndThroughCornersMatchBruteForce) {
     ASSERT_EQ(o.bounds_max()->z(), root.hi.z);
     ASSERT_GE(o.depth(), 3u);
     Geometries geo(test::sceneOf(file));
-    expectSameHits({&geo.bruteSse, &geo.octreeSse, &geo.octreeScalar}, 400'000 / kScale,
+    expectSameHits({&geo.bruteFast, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar}, 400'000 / kScale,
                    [&](size_t i, std::mt19937& r) {
                        std::uniform_int_distribution<size_t> p(0, planes[0].size() - 1);
                        glm::vec3 corner(planes[0][p(r)], planes[1][p(r)], planes[2][p(r)]);
@@ -362,7 +371,7 @@ TEST(OctreeTrace, DegenerateTrianglesGiveNoNaNsAndNoHoles) {
         glm::vec3 target = g.vertices[t.v[i % 3]];
         glm::vec3 o = test::randomInBox(rng, glm::vec3(-2), glm::vec3(2));
         Ray r{o, glm::normalize(target - o)};
-        for (const SceneGeometry* s : {&geo.octreeSse, &geo.octreeScalar}) {
+        for (const SceneGeometry* s : {&geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar}) {
             Probe p = probe(*s, r);
             if (!p.found) continue;
             bool finite =
@@ -371,7 +380,7 @@ TEST(OctreeTrace, DegenerateTrianglesGiveNoNaNsAndNoHoles) {
             finite = finite && std::isfinite(sp.geometricNormal.x) &&
                      std::isfinite(sp.shadingNormal.y) && std::isfinite(sp.position.z) &&
                      std::abs(glm::length(sp.geometricNormal) - 1) < 1e-3f;
-            if (!finite || !same(p, probe(geo.bruteSse, r))) ++bad;
+            if (!finite || !same(p, probe(geo.bruteFast, r))) ++bad;
         }
     }
     EXPECT_EQ(bad, 0u);
@@ -385,7 +394,7 @@ TEST(OctreeTrace, UnbuiltOctreeTracesEveryPrimitive) {
     ASSERT_FALSE(test::sceneOf(file).groups()->Get(0)->octree()->built());
     Geometries geo(test::sceneOf(file));
     expectSameHits(
-        {&geo.bruteScalar, &geo.octreeSse, &geo.octreeScalar}, 20'000, [](size_t, std::mt19937& r) {
+        {&geo.bruteScalar, &geo.octreeFast, &geo.octreeScalar}, 20'000, [](size_t, std::mt19937& r) {
             return Ray{test::randomInBox(r, glm::vec3(-2), glm::vec3(2)), test::randomDirection(r)};
         });
 }
