@@ -2,9 +2,65 @@
 #include "sceneio/geometry_io.h"
 
 #include <algorithm>
+#include <cstring>
 #include <glm/common.hpp>
+#include <optional>
+#include <unordered_map>
 
 namespace rs::sceneio::detail {
+
+namespace {
+
+// A vertex by the bits of its position and, where the group gives normals, its normal.
+struct VertexKey {
+    uint32_t bits[6] = {};
+    bool operator==(const VertexKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+};
+
+struct VertexKeyHash {
+    size_t operator()(const VertexKey& k) const {
+        uint64_t h = 0xcbf29ce484222325ull; // FNV-1a over the six words
+        for (uint32_t b : k.bits) h = (h ^ b) * 0x100000001b3ull;
+        return static_cast<size_t>(h ^ (h >> 29));
+    }
+};
+
+// Vertices at exactly the same place (with the same normal, where smooth triangles use
+// normals) become one. Importers such as NFF's repeat every polygon's corners, and each repeat
+// costs 12 bytes of the file and of the cache; a shared corner costs them once. Triangles keep
+// their order and vertices the order of their first occurrence. Nothing when no two vertices
+// are alike.
+std::optional<scene::Group> weldVertices(const scene::Group& g) {
+    bool withNormals = std::any_of(g.triangles.begin(), g.triangles.end(),
+                                   [](const scene::Triangle& t) { return t.smooth; });
+    if (withNormals && g.normals.size() != g.vertices.size()) return std::nullopt;
+    std::unordered_map<VertexKey, uint32_t, VertexKeyHash> index;
+    index.reserve(g.vertices.size());
+    std::vector<uint32_t> remap(g.vertices.size());
+    std::vector<uint32_t> kept;
+    for (uint32_t i = 0; i < g.vertices.size(); ++i) {
+        VertexKey key;
+        std::memcpy(key.bits, &g.vertices[i], 12);
+        if (withNormals) std::memcpy(key.bits + 3, &g.normals[i], 12);
+        auto [it, added] = index.try_emplace(key, static_cast<uint32_t>(kept.size()));
+        if (added) kept.push_back(i);
+        remap[i] = it->second;
+    }
+    if (kept.size() == g.vertices.size()) return std::nullopt;
+    scene::Group w;
+    w.actor = g.actor;
+    w.spheres = g.spheres;
+    w.vertices.reserve(kept.size());
+    for (uint32_t i : kept) w.vertices.push_back(g.vertices[i]);
+    if (withNormals)
+        for (uint32_t i : kept) w.normals.push_back(g.normals[i]);
+    w.triangles = g.triangles;
+    for (scene::Triangle& t : w.triangles)
+        for (uint32_t& v : t.v) v = remap[v];
+    return w;
+}
+
+} // namespace
 
 octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s) {
     std::vector<octree::Sphere> spheres;
@@ -22,7 +78,9 @@ octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s) {
 }
 
 flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
-                                          const scene::Group& g, const scene::Scene& s) {
+                                          const scene::Group& original, const scene::Scene& s) {
+    std::optional<scene::Group> welded = weldVertices(original);
+    const scene::Group& g = welded ? *welded : original;
     std::vector<fb::Sphere> spheres;
     spheres.reserve(g.spheres.size());
     for (const scene::Sphere& sp : g.spheres)

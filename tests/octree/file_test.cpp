@@ -216,5 +216,51 @@ TEST(OctreeFile, MinObjectsAndDepthComeFromTheScript) {
     }
 }
 
+// Importers such as NFF's give every polygon its own corners; the file stores each place once,
+// and a corner only where its normal also agrees when smooth triangles use it.
+TEST(OctreeFile, RepeatedCornersAreStoredOnce) {
+    auto corner = [](const fb::Group& g, const fb::Triangle& t, int k) {
+        const fb::Vec3& v = *g.vertices()->Get(k == 0 ? t.v0() : k == 1 ? t.v1() : t.v2());
+        return glm::vec3(v.x(), v.y(), v.z());
+    };
+    // Two quads of two triangles each, every triangle with its own three corners; the second
+    // quad is smooth, and its shared corner at (1, 1) has a different normal in each triangle.
+    scene::Group g;
+    const glm::vec3 quad[2][3] = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
+    for (int q = 0; q < 2; ++q)
+        for (int t = 0; t < 2; ++t) {
+            uint32_t base = uint32_t(g.vertices.size());
+            for (int k = 0; k < 3; ++k) {
+                g.vertices.push_back(quad[t][k] + glm::vec3(0, 0, 2.0f * q));
+                glm::vec3 n(0, 0, 1);
+                if (q == 1 && quad[t][k] == glm::vec3(1, 1, 0)) n = glm::normalize(glm::vec3(t, 0, 1));
+                g.normals.push_back(n);
+            }
+            g.triangles.push_back({{base, base + 1, base + 2}, 0, q == 1});
+        }
+    auto file = test::compileGroup(g, 100);
+    const fb::Group& stored = *test::sceneOf(file).groups()->Get(0);
+    // Flat quad: 4 places. Smooth quad: 4 places, one of them twice for its two normals.
+    EXPECT_EQ(stored.vertices()->size(), 9u);
+    ASSERT_EQ(stored.triangles()->size(), 4u);
+    ASSERT_EQ(stored.normals()->size(), stored.vertices()->size());
+    for (uint32_t i = 0; i < 4; ++i) {
+        const fb::Triangle& t = *stored.triangles()->Get(i);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(corner(stored, t, k), g.vertices[3 * i + k]) << "triangle " << i;
+            uint32_t v = k == 0 ? t.v0() : k == 1 ? t.v1() : t.v2();
+            const fb::Vec3& n = *stored.normals()->Get(v);
+            EXPECT_EQ(glm::vec3(n.x(), n.y(), n.z()), g.normals[3 * i + k]) << "triangle " << i;
+        }
+    }
+    // The triangles of a quad share their diagonal's corners, so a ray through the diagonal
+    // finds one of them.
+    render::SceneGeometry geo(test::sceneOf(file));
+    render::Hit h;
+    render::TraceCounters c;
+    EXPECT_TRUE(geo.intersect({{0.5f, 0.5f, -1.0f}, {0, 0, 1}}, 0.0f, INFINITY, {}, h, c));
+    EXPECT_FLOAT_EQ(h.t, 1.0f);
+}
+
 } // namespace
 } // namespace rs
