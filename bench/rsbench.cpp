@@ -193,6 +193,9 @@ struct Options {
     std::vector<uint32_t> sizes = {10'000, 100'000, 1'000'000};
     bool spd = true, povray = true;
     int passes = 3;
+    // Each tool's child runs this many times, interleaved with the others', and the best
+    // times count: a machine shared with other work slows some runs and not others.
+    int rounds = 3;
     uint32_t width = 1024, height = 768;
     std::string only;
 };
@@ -266,23 +269,32 @@ class Bench {
 
         for (unsigned threads : {1u, 2u}) {
             std::map<std::string, ChildResult> results;
-            for (const char* tool : {"ours", "embree", "embree-high"}) {
-                std::string hits = dir_ + "/" + b.name + "." + tool + ".hits";
-                std::vector<std::string> args = {o_.self,
-                                                 "--child",
-                                                 tool,
-                                                 "--scene",
-                                                 rsb,
-                                                 "--rays",
-                                                 raysPath,
-                                                 "--threads",
-                                                 std::to_string(threads),
-                                                 "--passes",
-                                                 std::to_string(o_.passes)};
-                if (threads == 1) args.insert(args.end(), {"--hits", hits});
-                ChildResult r = run(args, dir_, dir_ + "/" + b.name + "." + tool + ".log");
-                if (!r.ok) std::cerr << "rsbench: " << tool << " failed:\n" << r.output << "\n";
-                results[tool] = r;
+            for (int round = 0; round < o_.rounds; ++round) {
+                for (const char* tool : {"ours", "embree", "embree-high"}) {
+                    std::string hits = dir_ + "/" + b.name + "." + tool + ".hits";
+                    std::vector<std::string> args = {o_.self,
+                                                     "--child",
+                                                     tool,
+                                                     "--scene",
+                                                     rsb,
+                                                     "--rays",
+                                                     raysPath,
+                                                     "--threads",
+                                                     std::to_string(threads),
+                                                     "--passes",
+                                                     std::to_string(o_.passes)};
+                    if (threads == 1 && round == 0) args.insert(args.end(), {"--hits", hits});
+                    ChildResult r = run(args, dir_, dir_ + "/" + b.name + "." + tool + ".log");
+                    if (!r.ok) std::cerr << "rsbench: " << tool << " failed:\n" << r.output << "\n";
+                    if (round == 0 || !results[tool].ok) {
+                        results[tool] = r;
+                    } else if (r.ok) {
+                        for (const char* key : {"primary", "shadow", "load_first", "load_best"})
+                            if (r.values.count(key))
+                                results[tool].values[key] =
+                                    std::min(results[tool].values[key], r.values.at(key));
+                    }
+                }
             }
             const ChildResult& ours = results["ours"];
             for (const char* tool : {"ours", "embree", "embree-high"}) {
@@ -511,7 +523,7 @@ int main(int argc, char** argv) {
         if (k.rfind("--", 0) != 0) {
             std::cerr << "usage: rsbench [--out DIR] [--csv FILE] [--sizes N,N,...] [--spd 0|1] "
                          "[--povray 0|1] "
-                         "[--passes N] [--width W] [--height H] [--only NAME]\n";
+                         "[--passes N] [--rounds N] [--width W] [--height H] [--only NAME]\n";
             return 2;
         }
         a[k.substr(2)] = argv[i + 1];
@@ -539,6 +551,7 @@ int main(int argc, char** argv) {
     if (a.count("spd")) o.spd = a["spd"] != "0";
     if (a.count("povray")) o.povray = a["povray"] != "0";
     if (a.count("passes")) o.passes = std::stoi(a["passes"]);
+    if (a.count("rounds")) o.rounds = std::max(1, std::stoi(a["rounds"]));
     if (a.count("width")) o.width = static_cast<uint32_t>(std::stoul(a["width"]));
     if (a.count("height")) o.height = static_cast<uint32_t>(std::stoul(a["height"]));
     if (a.count("only")) o.only = a["only"];
