@@ -23,6 +23,7 @@
 #include <glm/glm.hpp>
 #include <iostream>
 #include <map>
+#include <set>
 #include <spawn.h>
 #include <sstream>
 #include <string>
@@ -533,6 +534,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (a.count("child")) return rs::bench::child(a);
+    for (const auto& [key, value] : a) {
+        static const std::set<std::string> known = {"out",    "csv",    "sizes", "spd",
+                                                    "povray", "passes", "rounds", "width",
+                                                    "height", "only"};
+        if (!known.count(key)) {
+            std::cerr << "rsbench: unknown option --" << key << "\n";
+            return 2;
+        }
+    }
     rs::bench::Options o;
     char self[4096];
     ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
