@@ -378,69 +378,67 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
     // Every cell walked starts no later than the nearest hit so far: the root and a child met
     // by the ray before it, or one taken from the stack after the same test.
     while (true) {
-        {
-            ++tally.visits;
-            const fb::OctreeCell& cell = gv.cells[cur.cell];
-            uint32_t first = cell.first(), info = cell.info();
-            if (!octree::isInner(info)) {
-                if (first <= refCount && info <= refCount - first) {
-                    tally.tests += info;
-                    if (leafScalar<AnyHit>(q, {gv.refs.data(), first, info}, r, tMin, best) &&
-                        AnyHit)
-                        return true;
-                }
-            } else if (childrenInRange(cur.level, first, info, cellCount)) {
-                float tm[3], in[2][3], out[2][3];
-                for (int a = 0; a < 3; ++a) {
-                    tm[a] = (cur.t0[a] + cur.t1[a]) * 0.5f;
-                    in[0][a] = cur.t0[a] - root.widen[a];
-                    in[1][a] = tm[a] - root.widen[a];
-                    out[0][a] = tm[a] + root.widen[a];
-                    out[1][a] = cur.t1[a] + root.widen[a];
-                }
-                uint32_t mask = info & 0xFFu;
-                uint32_t met = 0;
-                float enterT[8];
-                for (uint32_t k = 0; k < 8; ++k) {
-                    uint32_t fx = k & 1u, fy = (k >> 1) & 1u, fz = (k >> 2) & 1u;
-                    float enter = maxps(in[fz][2], maxps(in[fy][1], maxps(in[fx][0], tMin)));
-                    float leave = minps(out[fz][2], minps(out[fy][1], minps(out[fx][0], best.t)));
-                    enterT[k] = enter;
-                    if (enter <= leave) met |= 1u << k;
-                }
-                met &= order[mask];
-                if (met) {
-                    auto childEntry = [&](int k) {
-                        Entry e;
-                        for (int a = 0; a < 3; ++a) {
-                            bool far = (k >> a) & 1;
-                            e.t0[a] = far ? tm[a] : cur.t0[a];
-                            e.t1[a] = far ? cur.t1[a] : tm[a];
-                        }
-                        e.entry = enterT[k];
-                        uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
-                        e.cell = first + octree::childSlot(mask, child);
-                        e.level = cur.level + 1;
-                        return e;
-                    };
-                    // First the child holding the entry point, as in the SIMD walk.
-                    uint32_t k0 = 0;
-                    for (int a = 0; a < 3; ++a)
-                        if (tm[a] < cur.entry) k0 |= 1u << a;
-                    int nearest = (met >> k0) & 1u ? static_cast<int>(k0) : __builtin_ctz(met);
-                    float nearestEntry = (met >> k0) & 1u ? cur.entry : enterT[nearest];
-                    met &= ~(1u << nearest);
-                    while (met) {
-                        int k = highestBit(met);
-                        met &= ~(1u << k);
-                        Entry e = childEntry(k);
-                        e.reach = top ? minps(e.entry, stack[top - 1].reach) : e.entry;
-                        stack[top++] = e;
+        ++tally.visits;
+        const fb::OctreeCell& cell = gv.cells[cur.cell];
+        uint32_t first = cell.first(), info = cell.info();
+        if (!octree::isInner(info)) {
+            if (first <= refCount && info <= refCount - first) {
+                tally.tests += info;
+                if (leafScalar<AnyHit>(q, {gv.refs.data(), first, info}, r, tMin, best) &&
+                    AnyHit)
+                    return true;
+            }
+        } else if (childrenInRange(cur.level, first, info, cellCount)) {
+            float tm[3], in[2][3], out[2][3];
+            for (int a = 0; a < 3; ++a) {
+                tm[a] = (cur.t0[a] + cur.t1[a]) * 0.5f;
+                in[0][a] = cur.t0[a] - root.widen[a];
+                in[1][a] = tm[a] - root.widen[a];
+                out[0][a] = tm[a] + root.widen[a];
+                out[1][a] = cur.t1[a] + root.widen[a];
+            }
+            uint32_t mask = info & 0xFFu;
+            uint32_t met = 0;
+            float enterT[8];
+            for (uint32_t k = 0; k < 8; ++k) {
+                uint32_t fx = k & 1u, fy = (k >> 1) & 1u, fz = (k >> 2) & 1u;
+                float enter = maxps(in[fz][2], maxps(in[fy][1], maxps(in[fx][0], tMin)));
+                float leave = minps(out[fz][2], minps(out[fy][1], minps(out[fx][0], best.t)));
+                enterT[k] = enter;
+                if (enter <= leave) met |= 1u << k;
+            }
+            met &= order[mask];
+            if (met) {
+                auto childEntry = [&](int k) {
+                    Entry e;
+                    for (int a = 0; a < 3; ++a) {
+                        bool far = (k >> a) & 1;
+                        e.t0[a] = far ? tm[a] : cur.t0[a];
+                        e.t1[a] = far ? cur.t1[a] : tm[a];
                     }
-                    cur = childEntry(nearest);
-                    cur.entry = nearestEntry;
-                    continue;
+                    e.entry = enterT[k];
+                    uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
+                    e.cell = first + octree::childSlot(mask, child);
+                    e.level = cur.level + 1;
+                    return e;
+                };
+                // First the child holding the entry point, as in the SIMD walk.
+                uint32_t k0 = 0;
+                for (int a = 0; a < 3; ++a)
+                    if (tm[a] < cur.entry) k0 |= 1u << a;
+                int nearest = (met >> k0) & 1u ? static_cast<int>(k0) : __builtin_ctz(met);
+                float nearestEntry = (met >> k0) & 1u ? cur.entry : enterT[nearest];
+                met &= ~(1u << nearest);
+                while (met) {
+                    int k = highestBit(met);
+                    met &= ~(1u << k);
+                    Entry e = childEntry(k);
+                    e.reach = top ? minps(e.entry, stack[top - 1].reach) : e.entry;
+                    stack[top++] = e;
                 }
+                cur = childEntry(nearest);
+                cur.entry = nearestEntry;
+                continue;
             }
         }
         do {

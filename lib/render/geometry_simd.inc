@@ -23,8 +23,7 @@ inline __m128 loadVertex(const GroupQuery& q, uint32_t v) {
 // The three vertices of four triangles, transposed to one vector per coordinate, each minus
 // the ray origin; Kz is the ray's dominant axis, kx and ky follow it.
 template <int Kz>
-inline void gather4(const GroupQuery& q, const uint32_t* refs, const RayData& r,
-                    __m128 out[3][3]) {
+inline void gather4(const GroupQuery& q, const uint32_t* refs, const RayData& r, __m128 out[3][3]) {
     constexpr int Kx = (Kz + 1) % 3, Ky = (Kx + 1) % 3;
     const fb::Triangle* t[4];
     for (int i = 0; i < 4; ++i) t[i] = &q.view.triangles[refs[i] - q.sphereCount];
@@ -130,9 +129,8 @@ bool leaf(const GroupQuery& q, RefRange range, const RayData& r, float tMin, Nea
         uint32_t used = batch[__builtin_ctz(lanes)];
         for (uint32_t k = 0; k < 4; ++k)
             if (!(lanes & (1u << k))) batch[k] = used;
-        bool done = (lanes & (lanes - 1)) == 0
-                        ? testTriangle<AnyHit>(q, used, r, tMin, best)
-                        : triangles4<AnyHit>(q, batch, lanes, r, tMin, best);
+        bool done = (lanes & (lanes - 1)) == 0 ? testTriangle<AnyHit>(q, used, r, tMin, best)
+                                               : triangles4<AnyHit>(q, batch, lanes, r, tMin, best);
         if (AnyHit && done) return true;
     }
     return false;
@@ -174,87 +172,96 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
 
     Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
-              _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f), root.entry, 0.0f, 0, 0};
+              _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f),
+              root.entry,
+              0.0f,
+              0,
+              0};
     // Every cell walked starts no later than the nearest hit so far: the root and a child met
     // by the ray before it, or one taken from the stack after the same test.
     while (true) {
-        {
-            ++tally.visits;
-            const fb::OctreeCell& cell = cells[cur.cell];
-            uint32_t first = cell.first(), info = cell.info();
-            if (!octree::isInner(info)) {
-                // Checked here rather than when the file is opened (see inSafeRange).
-                if (first <= refCount && info <= refCount - first) {
-                    tally.tests += info;
-                    if (leaf<AnyHit>(q, {refs, first, info}, r, tMin, best) && AnyHit)
-                        return true;
+        ++tally.visits;
+        const fb::OctreeCell& cell = cells[cur.cell];
+        uint32_t first = cell.first(), info = cell.info();
+        if (!octree::isInner(info)) {
+            // Checked here rather than when the file is opened (see inSafeRange).
+            if (first <= refCount && info <= refCount - first) {
+                tally.tests += info;
+                if (leaf<AnyHit>(q, {refs, first, info}, r, tMin, best) && AnyHit) return true;
+            }
+        } else if (childrenInRange(cur.level, first, info, cellCount)) {
+            // The children are read next; fetch their block while their intervals are worked
+            // out.
+            _mm_prefetch(reinterpret_cast<const char*>(cells + first), _MM_HINT_T0);
+            __m128 t0 = cur.t0, t1 = cur.t1;
+            __m128 tm = _mm_mul_ps(_mm_add_ps(t0, t1), half);
+            __m128 nearIn = _mm_sub_ps(t0, widen), farIn = _mm_sub_ps(tm, widen);
+            __m128 nearOut = _mm_add_ps(tm, widen), farOut = _mm_add_ps(t1, widen);
+            __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
+            __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
+            enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
+            __m128 leave =
+                _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)), _mm_set1_ps(best.t));
+            leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
+            __m128 enterNear =
+                _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
+            __m128 enterFar =
+                _mm_max_ps(_mm_shuffle_ps(farIn, farIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
+            __m128 leaveNear =
+                _mm_min_ps(_mm_shuffle_ps(nearOut, nearOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
+            __m128 leaveFar =
+                _mm_min_ps(_mm_shuffle_ps(farOut, farOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
+            uint32_t mask = info & 0xFFu;
+            uint32_t met =
+                static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(enterNear, leaveNear)) |
+                                      (_mm_movemask_ps(_mm_cmple_ps(enterFar, leaveFar)) << 4));
+            met &= order[mask];
+            // The child holding the point where the ray enters this cell: past the midplane
+            // along every axis crossed at the mean before the entry. Its entry is this cell's
+            // own, so when the ray meets it, it is walked next with that entry and this
+            // comparison as its blend mask: the stored entry times and the lane table drop
+            // out of the chain of dependent operations from one level to the next.
+            __m128 entered = _mm_cmplt_ps(tm, _mm_set1_ps(cur.entry));
+            uint32_t k0 = static_cast<uint32_t>(_mm_movemask_ps(entered)) & 7u;
+            bool entersChild = (met >> k0) & 1u;
+            if (met) {
+                alignas(16) float enterT[8];
+                _mm_store_ps(enterT, enterNear);
+                _mm_store_ps(enterT + 4, enterFar);
+                uint32_t nearest;
+                __m128 nearestFar;
+                float nearestEntry;
+                if (entersChild) {
+                    nearest = k0;
+                    nearestFar = entered;
+                    nearestEntry = cur.entry;
+                } else {
+                    nearest = static_cast<uint32_t>(__builtin_ctz(met));
+                    nearestFar = _mm_load_ps(reinterpret_cast<const float*>(kFar[nearest]));
+                    nearestEntry = enterT[nearest];
                 }
-            } else if (childrenInRange(cur.level, first, info, cellCount)) {
-                // The children are read next; fetch their block while their intervals are worked
-                // out.
-                _mm_prefetch(reinterpret_cast<const char*>(cells + first), _MM_HINT_T0);
-                __m128 t0 = cur.t0, t1 = cur.t1;
-                __m128 tm = _mm_mul_ps(_mm_add_ps(t0, t1), half);
-                __m128 nearIn = _mm_sub_ps(t0, widen), farIn = _mm_sub_ps(tm, widen);
-                __m128 nearOut = _mm_add_ps(tm, widen), farOut = _mm_add_ps(t1, widen);
-                __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
-                __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
-                enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
-                __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
-                                          _mm_set1_ps(best.t));
-                leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
-                __m128 enterNear =
-                    _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                __m128 enterFar =
-                    _mm_max_ps(_mm_shuffle_ps(farIn, farIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                __m128 leaveNear =
-                    _mm_min_ps(_mm_shuffle_ps(nearOut, nearOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                __m128 leaveFar =
-                    _mm_min_ps(_mm_shuffle_ps(farOut, farOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                uint32_t mask = info & 0xFFu;
-                uint32_t met =
-                    static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(enterNear, leaveNear)) |
-                                          (_mm_movemask_ps(_mm_cmple_ps(enterFar, leaveFar)) << 4));
-                met &= order[mask];
-                // The child holding the point where the ray enters this cell: past the midplane
-                // along every axis crossed at the mean before the entry. Its entry is this cell's
-                // own, so when the ray meets it, it is walked next with that entry and this
-                // comparison as its blend mask: the stored entry times and the lane table drop
-                // out of the chain of dependent operations from one level to the next.
-                __m128 entered = _mm_cmplt_ps(tm, _mm_set1_ps(cur.entry));
-                uint32_t k0 = static_cast<uint32_t>(_mm_movemask_ps(entered)) & 7u;
-                bool entersChild = (met >> k0) & 1u;
-                if (met) {
-                    alignas(16) float enterT[8];
-                    _mm_store_ps(enterT, enterNear);
-                    _mm_store_ps(enterT + 4, enterFar);
-                    uint32_t nearest;
-                    __m128 nearestFar;
-                    float nearestEntry;
-                    if (entersChild) {
-                        nearest = k0;
-                        nearestFar = entered;
-                        nearestEntry = cur.entry;
-                    } else {
-                        nearest = static_cast<uint32_t>(__builtin_ctz(met));
-                        nearestFar = _mm_load_ps(reinterpret_cast<const float*>(kFar[nearest]));
-                        nearestEntry = enterT[nearest];
-                    }
-                    met &= ~(1u << nearest);
-                    while (met) {
-                        int k = highestBit(met);
-                        met &= ~(1u << k);
-                        __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[k]));
-                        uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
-                        float reach = top ? minps(enterT[k], stack[top - 1].reach) : enterT[k];
-                        stack[top++] = {blend(far, tm, t0), blend(far, t1, tm), enterT[k], reach,
-                                        first + octree::childSlot(mask, child), cur.level + 1};
-                    }
-                    uint32_t child = nearest ^ r.signMask;
-                    cur = {blend(nearestFar, tm, t0), blend(nearestFar, t1, tm), nearestEntry, 0.0f,
-                           first + octree::childSlot(mask, child), cur.level + 1};
-                    continue;
+                met &= ~(1u << nearest);
+                while (met) {
+                    int k = highestBit(met);
+                    met &= ~(1u << k);
+                    __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[k]));
+                    uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
+                    float reach = top ? minps(enterT[k], stack[top - 1].reach) : enterT[k];
+                    stack[top++] = {blend(far, tm, t0),
+                                    blend(far, t1, tm),
+                                    enterT[k],
+                                    reach,
+                                    first + octree::childSlot(mask, child),
+                                    cur.level + 1};
                 }
+                uint32_t child = nearest ^ r.signMask;
+                cur = {blend(nearestFar, tm, t0),
+                       blend(nearestFar, t1, tm),
+                       nearestEntry,
+                       0.0f,
+                       first + octree::childSlot(mask, child),
+                       cur.level + 1};
+                continue;
             }
         }
         do {
@@ -264,4 +271,3 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
         } while (cur.entry > best.t);
     }
 }
-
