@@ -11,7 +11,7 @@ namespace rs::sceneio::detail {
 
 namespace {
 
-// A vertex by the bits of its position and, where the group gives normals, its normal.
+// A vertex by the bits of its position and, in a group with smooth triangles, its normal.
 struct VertexKey {
     uint32_t bits[6] = {};
     bool operator==(const VertexKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
