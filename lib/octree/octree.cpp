@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <memory>
 #include <tbb/parallel_for.h>
+#include <unordered_map>
 
 namespace rs::octree {
 
@@ -191,13 +192,36 @@ class Builder {
     std::vector<float> sizes_; // the largest extent of each primitive's box
 };
 
+// Leaves with the same references share one list in `refs`: the leaves along a long thin
+// primitive, or beside a large one, often hold exactly the same few.
+class LeafLists {
+  public:
+    explicit LeafLists(Octree& tree) : tree_(tree) {}
+
+    // Where `list` starts in tree.refs, appending it unless an equal list is there already.
+    uint32_t place(const std::vector<uint32_t>& list) {
+        uint64_t h = 1469598103934665603ull ^ list.size(); // FNV-1a over the references
+        for (uint32_t r : list) h = (h ^ r) * 1099511628211ull;
+        auto [lo, hi] = seen_.equal_range(h);
+        for (auto it = lo; it != hi; ++it)
+            if (std::equal(list.begin(), list.end(), tree_.refs.begin() + it->second))
+                return it->second;
+        uint32_t first = static_cast<uint32_t>(tree_.refs.size());
+        tree_.refs.insert(tree_.refs.end(), list.begin(), list.end());
+        seen_.emplace(h, first);
+        return first;
+    }
+
+  private:
+    Octree& tree_;
+    std::unordered_multimap<uint64_t, uint32_t> seen_; // list hash -> where it starts
+};
+
 // Lays the tree out depth first: every inner cell's existing children form one block, and a
 // child's own block follows the blocks of the cells before it.
-void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree) {
+void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree, LeafLists& lists) {
     if (!node.mask) {
-        tree.cells[slot] = {static_cast<uint32_t>(tree.refs.size()),
-                            static_cast<uint32_t>(node.refs.size())};
-        tree.refs.insert(tree.refs.end(), node.refs.begin(), node.refs.end());
+        tree.cells[slot] = {lists.place(node.refs), static_cast<uint32_t>(node.refs.size())};
         tree.depth = std::max(tree.depth, level);
         return;
     }
@@ -206,7 +230,7 @@ void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree) {
     tree.cells[slot] = {block, kInner | node.mask};
     uint32_t k = 0;
     for (const auto& child : node.children)
-        if (child) layout(*child, block + k++, level + 1, tree);
+        if (child) layout(*child, block + k++, level + 1, tree, lists);
 }
 
 } // namespace
@@ -253,7 +277,8 @@ Octree build(const Input& input, const Options& options) {
     for (uint32_t i = 0; i < count; ++i) all[i] = i;
     std::unique_ptr<Node> root = builder.build(tree.bounds, 0, std::move(all));
     tree.cells.resize(1);
-    layout(*root, 0, 0, tree);
+    LeafLists lists(tree);
+    layout(*root, 0, 0, tree, lists);
     return tree;
 }
 

@@ -43,20 +43,21 @@ std::vector<OctreeStats> octreeStats(const fb::SceneFile& file) {
             s.triangles = sizeOf(g.triangles());
             s.vertices = sizeOf(g.vertices());
             s.cells = sizeOf(o.cells());
-            s.refs = sizeOf(o.refs());
+            s.storedRefs = sizeOf(o.refs());
             if (o.cells())
                 for (const fb::OctreeCell* c : *o.cells()) {
                     if (octree::isInner(c->info())) {
                         ++s.innerCells;
                     } else {
                         ++s.leaves;
+                        s.refs += c->info();
                         s.largestLeaf = std::max<uint64_t>(s.largestLeaf, c->info());
                     }
                 }
             uint64_t primitives = s.spheres + s.triangles;
             if (primitives) s.refsPerPrimitive = double(s.refs) / double(primitives);
             if (s.leaves) s.refsPerLeaf = double(s.refs) / double(s.leaves);
-            s.octreeBytes = s.cells * sizeof(fb::OctreeCell) + s.refs * sizeof(uint32_t);
+            s.octreeBytes = s.cells * sizeof(fb::OctreeCell) + s.storedRefs * sizeof(uint32_t);
             s.geometryBytes = s.octreeBytes + s.spheres * sizeof(fb::Sphere) +
                               (s.vertices + sizeOf(g.normals())) * sizeof(fb::Vec3) +
                               s.triangles * sizeof(fb::Triangle);
@@ -80,7 +81,8 @@ void printOctreeStats(const fb::SceneFile& file, std::ostream& out) {
         out << "  cells: " << s.cells << " (" << s.innerCells << " inner, " << s.leaves
             << " leaves)\n";
         out << "  references: " << s.refs << " (" << fixed(s.refsPerPrimitive) << " per primitive, "
-            << fixed(s.refsPerLeaf) << " per leaf, at most " << s.largestLeaf << ")\n";
+            << fixed(s.refsPerLeaf) << " per leaf, at most " << s.largestLeaf << "; "
+            << s.storedRefs << " stored)\n";
         out << "  bytes: " << s.geometryBytes;
         if (s.triangles)
             out << " (" << fixed(s.bytesPerTriangle) << " per triangle, octree "

@@ -16,7 +16,9 @@ struct OctreeStats {
     bool depthChosen = false; // the script gave no DEPTH
     uint32_t maxDepth = 0, depth = 0;
     uint64_t spheres = 0, triangles = 0, vertices = 0;
-    uint64_t cells = 0, innerCells = 0, leaves = 0, refs = 0;
+    uint64_t cells = 0, innerCells = 0, leaves = 0;
+    uint64_t refs = 0;       // held by the leaves, a leaf's list counted for every leaf
+    uint64_t storedRefs = 0; // in the file: leaves with the same list share it
     uint64_t largestLeaf = 0;
     double refsPerPrimitive = 0.0;
     double refsPerLeaf = 0.0;

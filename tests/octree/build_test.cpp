@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 #include <random>
@@ -168,6 +169,42 @@ TEST(OctreeBuild, EveryPrimitiveIsInEveryLeafItTouches) {
         for (int k = 0; k < 200; ++k)
             check(s.spheres[i].center + s.spheres[i].radius * test::randomDirection(rng), i);
     EXPECT_EQ(missing, 0u) << "of " << samples << " sample points";
+}
+
+// Leaves that hold the same references point at one stored list, and nothing else is stored:
+// two big triangles through a scene whose detail is in one corner leave many cells holding
+// just them.
+TEST(OctreeBuild, LeavesWithTheSameReferencesShareOneList) {
+    scene::Group g = test::tessellatedSphere(16, 32, glm::vec3(9.0f), 0.5f);
+    g.spheres.push_back({glm::vec3(-10.0f), 0.5f, 0});
+    uint32_t b = uint32_t(g.vertices.size());
+    g.vertices.insert(g.vertices.end(), {glm::vec3(-10, -10, 0), glm::vec3(10, -10, 0.5f),
+                                         glm::vec3(0, 10, 0.2f), glm::vec3(-10, 0, -10),
+                                         glm::vec3(10, 0.3f, -10), glm::vec3(0, 0.1f, 10)});
+    g.triangles.push_back({{b, b + 1, b + 2}, 0, false});
+    g.triangles.push_back({{b + 3, b + 4, b + 5}, 0, false});
+    Soup s = fromGroup(g);
+    octree::Octree t = octree::build(s.input(), octree::Options{});
+    ASSERT_TRUE(t.built);
+    std::map<std::vector<uint32_t>, uint32_t> placed;
+    std::vector<bool> used(t.refs.size(), false);
+    size_t held = 0, shared = 0;
+    for (const octree::Cell& c : t.cells) {
+        if (octree::isInner(c.info)) continue;
+        ASSERT_LE(c.first + c.info, t.refs.size());
+        std::vector<uint32_t> list(t.refs.begin() + c.first, t.refs.begin() + c.first + c.info);
+        auto [it, fresh] = placed.emplace(list, c.first);
+        EXPECT_EQ(it->second, c.first) << "an equal list is stored twice";
+        shared += !fresh;
+        held += c.info;
+        for (uint32_t i = 0; i < c.info; ++i) used[c.first + i] = true;
+    }
+    EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << "references no leaf holds";
+    EXPECT_GT(shared, 3u) << "leaves beside the big triangles hold only them";
+    size_t distinct = 0;
+    for (const auto& [list, first] : placed) distinct += list.size();
+    EXPECT_EQ(t.refs.size(), distinct);
+    EXPECT_LT(t.refs.size(), held);
 }
 
 TEST(OctreeBuild, LayoutIsWhatTheSceneFilePromises) {
