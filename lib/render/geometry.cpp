@@ -335,6 +335,7 @@ inline bool rootInterval(const GroupView& gv, const RayData& r, float tMin, floa
 
 #ifdef RS_GEOMETRY_SSE2
 namespace sse2 {
+constexpr bool kAvx2 = false;
 #include "render/geometry_simd.inc"
 } // namespace sse2
 #endif
@@ -343,6 +344,7 @@ namespace sse2 {
 #pragma GCC push_options
 #pragma GCC target("avx2,bmi,bmi2,lzcnt,popcnt")
 namespace avx2 {
+constexpr bool kAvx2 = true;
 #include "render/geometry_simd.inc"
 } // namespace avx2
 #pragma GCC pop_options
