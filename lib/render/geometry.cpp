@@ -294,9 +294,9 @@ bool leafScalar(const GroupQuery& q, RefRange range, const RayData& r, float tMi
 // name a primitive. A cell that fails is treated as empty. The stack then holds at most seven
 // waiting siblings per level, and a ray visits no more cells than a line meets in a grid of
 // 2^kMaxDepth cells a side, whatever the cells say.
-inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t info, uint32_t cellCount) {
-    uint64_t end = uint64_t{first} + octree::kBitCount[info & 0xFFu];
-    return level < octree::kMaxDepth && end <= cellCount;
+inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t children,
+                            uint32_t cellCount) {
+    return level < octree::kMaxDepth && uint64_t{first} + children <= cellCount;
 }
 
 // A walk's counts, kept in registers and added to the thread's counters when it ends.
@@ -390,7 +390,7 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
                     AnyHit)
                     return true;
             }
-        } else if (childrenInRange(cur.level, first, info, cellCount)) {
+        } else if (childrenInRange(cur.level, first, octree::kBitCount[info & 0xFFu], cellCount)) {
             float tm[3], in[2][3], out[2][3];
             for (int a = 0; a < 3; ++a) {
                 tm[a] = (cur.t0[a] + cur.t1[a]) * 0.5f;

@@ -212,8 +212,7 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                 tally.tests += info;
                 if (leaf<AnyHit>(q, {refs, first, info}, r, tMin, best) && AnyHit) return true;
             }
-        } else if (cur.level < octree::kMaxDepth &&
-                   uint64_t{first} + bitCount(info & 0xFFu) <= cellCount) {
+        } else if (childrenInRange(cur.level, first, bitCount(info & 0xFFu), cellCount)) {
             // The children are read next; fetch their block while their intervals are worked
             // out.
             _mm_prefetch(reinterpret_cast<const char*>(cells + first), _MM_HINT_T0);

@@ -162,7 +162,7 @@ TEST(OctreeFile, StatisticsDescribeTheTree) {
     EXPECT_EQ(s.triangles, 64u * 128u * 2u - 2u * 128u);
     EXPECT_EQ(s.innerCells + s.leaves, s.cells);
     EXPECT_GE(s.refsPerPrimitive, 1.0);
-    EXPECT_LE(s.storedRefs, s.refs) << "leaves share lists, never hold fewer than are stored";
+    EXPECT_LE(s.storedRefs, s.refs) << "a shared list is stored once";
     EXPECT_GE(s.storedRefs, s.triangles) << "every triangle is in some leaf";
     EXPECT_LT(s.bytesPerTriangle, 48.0) << [&] {
         std::ostringstream o;
