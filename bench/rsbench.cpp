@@ -270,6 +270,7 @@ class Bench {
 
         for (unsigned threads : {1u, 2u}) {
             std::map<std::string, ChildResult> results;
+            std::map<std::string, std::vector<double>> primaryByRound; // NAN: the child failed
             for (int round = 0; round < o_.rounds; ++round) {
                 for (const char* tool : {"ours", "embree", "embree-high"}) {
                     std::string hits = dir_ + "/" + b.name + "." + tool + ".hits";
@@ -287,6 +288,9 @@ class Bench {
                     if (threads == 1 && round == 0) args.insert(args.end(), {"--hits", hits});
                     ChildResult r = run(args, dir_, dir_ + "/" + b.name + "." + tool + ".log");
                     if (!r.ok) std::cerr << "rsbench: " << tool << " failed:\n" << r.output << "\n";
+                    primaryByRound[tool].push_back(r.ok && r.values.count("primary")
+                                                       ? r.values.at("primary")
+                                                       : NAN);
                     if (round == 0 || !results[tool].ok) {
                         results[tool] = r;
                     } else if (r.ok) {
@@ -330,6 +334,9 @@ class Bench {
                         row.shadowRatio = r.values.at("shadow") / ours.values.at("shadow");
                     }
                     if (threads == 1) row.note = compareHits(b.name, tool);
+                    std::string spread = roundRatios(primaryByRound[tool], primaryByRound["ours"]);
+                    if (!spread.empty())
+                        row.note += (row.note.empty() ? "" : "; ") + spread;
                 }
                 rows_.push_back(row);
             }
@@ -383,6 +390,22 @@ class Bench {
         for (size_t i = 0; i < shadow.size(); ++i)
             if (has[i]) rays.shadow.push_back(shadow[i]);
         return rays;
+    }
+
+    // Each round's primary-ray ratio, the tool's time over ours from the same round (the two
+    // children ran one after the other), as "per round a–b": how far the machine's drift
+    // moves the ratio that the best passes give.
+    static std::string roundRatios(const std::vector<double>& tool,
+                                   const std::vector<double>& ours) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (size_t i = 0; i < tool.size() && i < ours.size(); ++i) {
+            double ratio = tool[i] / ours[i];
+            if (!std::isfinite(ratio)) continue;
+            lo = std::min(lo, ratio);
+            hi = std::max(hi, ratio);
+        }
+        if (lo > hi) return "";
+        return "primary ratio per round " + fmt(lo) + "-" + fmt(hi);
     }
 
     std::string compareHits(const std::string& name, const std::string& tool) {
