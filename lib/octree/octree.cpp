@@ -72,8 +72,8 @@ std::vector<Box> primitiveBoxes(const Input& input) {
 class Builder {
   public:
     Builder(const Input& input, const Options& options, const std::vector<Box>& boxes,
-            double margin)
-        : in_(input), options_(options), margin_(margin), boxes_(boxes) {
+            double margin, bool oneSide)
+        : in_(input), options_(options), margin_(margin), oneSide_(oneSide), boxes_(boxes) {
         sizes_.reserve(boxes.size());
         for (const Box& b : boxes) {
             glm::vec3 e = b.hi - b.lo;
@@ -148,10 +148,20 @@ class Builder {
         for (uint32_t ref : refs) {
             const Box& b = boxes_[ref];
             // Which halves the primitive's box reaches along each axis (bit 0 lower, 1 upper).
+            // A triangle wholly on one side of a split plane, touching it at most, goes to that
+            // side only (see oneSide_); one lying in the plane goes to the lower side.
+            bool triangle = ref >= in_.spheres.size();
             uint32_t sides[3];
-            for (int a = 0; a < 3; ++a)
+            for (int a = 0; a < 3; ++a) {
                 sides[a] = (b.lo[a] <= mid[a] + margin_ ? 1u : 0u) |
                            (b.hi[a] >= mid[a] - margin_ ? 2u : 0u);
+                if (oneSide_ && triangle) {
+                    if (b.hi[a] <= mid[a])
+                        sides[a] &= 1u;
+                    else if (b.lo[a] >= mid[a])
+                        sides[a] &= 2u;
+                }
+            }
             uint32_t candidates = 0;
             for (uint32_t child = 0; child < 8; ++child) {
                 bool ok = true;
@@ -188,6 +198,15 @@ class Builder {
     const Input& in_;
     const Options& options_;
     double margin_;
+    // Whether a triangle that only touches a split plane from one side may stay out of the
+    // cells on the other side. The margin exists for rays that hit a triangle through
+    // rounding while passing just outside it; such a ray passes within a few ulps of the
+    // triangle's side of the plane, and the walk visits every cell within 2^-18 of the root's
+    // crossing times of the ray, which is at least 2^-19 of the root's side in space. Where
+    // the scene's centre lies within one side of the world origin, that widening covers the
+    // test's rounding (taken as four ulps of the coordinates and of the ray's offset) about
+    // twice over, so the cells on the triangle's own side are always visited.
+    bool oneSide_;
     const std::vector<Box>& boxes_;
     std::vector<float> sizes_; // the largest extent of each primitive's box
 };
@@ -272,7 +291,9 @@ Octree build(const Input& input, const Options& options) {
     tree.bounds.lo = bounds.lo - glm::vec3(2.0f * static_cast<float>(margin));
     tree.bounds.hi = tree.bounds.lo + glm::vec3(side);
 
-    Builder builder(input, capped, boxes, margin);
+    glm::vec3 centre = (tree.bounds.lo + tree.bounds.hi) * 0.5f;
+    bool oneSide = std::max({std::abs(centre.x), std::abs(centre.y), std::abs(centre.z)}) <= side;
+    Builder builder(input, capped, boxes, margin, oneSide);
     std::vector<uint32_t> all(count);
     for (uint32_t i = 0; i < count; ++i) all[i] = i;
     std::unique_ptr<Node> root = builder.build(tree.bounds, 0, std::move(all));

@@ -207,6 +207,56 @@ TEST(OctreeBuild, LeavesWithTheSameReferencesShareOneList) {
     EXPECT_LT(t.refs.size(), held);
 }
 
+// A triangle that lies in a split plane, or touches one from one side, is kept out of the
+// cells on the other side (its own side holds it), unless the scene lies far from the world
+// origin, where the walk's widening no longer covers the rounding of the triangle test.
+TEST(OctreeBuild, ATriangleTouchingASplitPlaneStaysOnItsSide) {
+    for (float offset : {0.0f, 50.0f}) {
+        SCOPED_TRACE("offset " + std::to_string(offset));
+        scene::Group g = test::tessellatedSphere(24, 48, glm::vec3(0.5f + offset), 0.3f);
+        g.spheres.push_back({glm::vec3(-1.0f + offset), 0.05f, 0});
+        Soup s = fromGroup(g);
+        octree::Box root = octree::build(s.input(), octree::Options{}).bounds;
+        float mid = octree::midpoint(root.lo.x, root.hi.x), c = offset;
+        uint32_t b = uint32_t(s.vertices.size()), first = uint32_t(s.triangles.size());
+        s.vertices.insert(s.vertices.end(),
+                          {{mid, c - 0.5f, c - 0.5f}, {mid, c + 0.5f, c - 0.4f}, {mid, c, c + 0.5f},
+                           {mid - 0.3f, c - 0.5f, c}, {mid - 0.3f, c + 0.5f, c + 0.2f},
+                           {mid + 0.3f, c - 0.5f, c}, {mid + 0.3f, c + 0.5f, c + 0.2f}});
+        s.triangles.push_back({b, b + 1, b + 2}); // in the plane x = mid
+        s.triangles.push_back({b + 2, b + 3, b + 4}); // below it, touching it at a corner
+        s.triangles.push_back({b + 2, b + 5, b + 6}); // above it, touching it at a corner
+        octree::Octree t = octree::build(s.input(), octree::Options{});
+        ASSERT_EQ(t.bounds.lo.x, root.lo.x) << "the added triangles lie inside the root";
+        ASSERT_TRUE(octree::isInner(t.cells[0].info));
+        uint32_t spheres = uint32_t(s.spheres.size());
+        std::array<int, 3> below{}, above{};
+        walk(t, [&](uint32_t cell, const octree::Box& box, uint32_t) {
+            const octree::Cell& cl = t.cells[cell];
+            if (octree::isInner(cl.info)) return;
+            for (uint32_t k = 0; k < 3; ++k) {
+                uint32_t ref = spheres + first + k;
+                if (!std::binary_search(t.refs.begin() + cl.first,
+                                        t.refs.begin() + cl.first + cl.info, ref))
+                    continue;
+                (box.lo.x >= mid ? above : below)[k]++;
+            }
+        });
+        EXPECT_GT(below[0], 0);
+        EXPECT_GT(below[1], 0);
+        EXPECT_GT(above[2], 0);
+        if (offset == 0.0f) {
+            EXPECT_EQ(above[0], 0) << "a triangle in the plane stays below it";
+            EXPECT_EQ(above[1], 0);
+            EXPECT_EQ(below[2], 0);
+        } else {
+            EXPECT_GT(above[0], 0) << "far from the origin every touching cell holds it";
+            EXPECT_GT(above[1], 0);
+            EXPECT_GT(below[2], 0);
+        }
+    }
+}
+
 TEST(OctreeBuild, LayoutIsWhatTheSceneFilePromises) {
     std::mt19937 rng(4);
     Soup s = fromGroup(test::randomSoup(rng, 2000, 100));

@@ -331,6 +331,87 @@ TEST(OctreeTrace, RaysAlongCellPlanesAndThroughCornersMatchBruteForce) {
                    });
 }
 
+// Triangles lying in cell planes, folded along them and fanned around cell corners (as in a
+// Sierpinski tetrahedron): the builder keeps a triangle that only touches a split plane on its
+// own side, so rays aimed at these triangles, their edges and their corners must still find
+// what brute force finds. Run near the origin and with the scene's centre almost one root side
+// away from it, where the builder still applies that rule and rounding is largest against the
+// walk's widening.
+TEST(OctreeTrace, RaysAtTrianglesOnCellPlanesMatchBruteForce) {
+    for (float offset : {0.0f, 0.95f}) {
+        SCOPED_TRACE("scene centre offset " + std::to_string(offset) + " root sides");
+        std::mt19937 rng(6);
+        scene::Group g = test::randomSoup(rng, 150, 0);
+        glm::vec3 shift(offset * 2.6f); // the soup spans about 2.6
+        for (glm::vec3& v : g.vertices) v += shift;
+        std::vector<std::array<uint32_t, 3>> tris;
+        for (auto& t : g.triangles) tris.push_back(t.v);
+        octree::Box root = octree::build({{}, g.vertices, tris}, {}).bounds;
+        auto planes = cellPlanes(root, 3);
+        std::uniform_int_distribution<size_t> pick(2, planes[0].size() - 3);
+        uint32_t special = uint32_t(g.triangles.size());
+        auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+            uint32_t base = uint32_t(g.vertices.size());
+            g.vertices.insert(g.vertices.end(), {a, b, c});
+            g.triangles.push_back({{base, base + 1, base + 2}, 0, false});
+        };
+        for (int i = 0; i < 120; ++i) {
+            glm::vec3 corner(planes[0][pick(rng)], planes[1][pick(rng)], planes[2][pick(rng)]);
+            glm::vec3 step = (root.hi - root.lo) / 16.0f;
+            int axis = i % 3, u = (axis + 1) % 3, w = (axis + 2) % 3;
+            glm::vec3 du(0.0f), dw(0.0f), dn(0.0f);
+            du[u] = step[u];
+            dw[w] = step[w];
+            dn[axis] = step[axis];
+            switch (i / 3 % 4) {
+            case 0: // in the plane through the corner
+                add(corner, corner + du, corner + dw);
+                break;
+            case 1: // folded along a cell edge: one half each side of the plane
+                add(corner, corner + du, corner + dw + dn);
+                add(corner, corner + du, corner + dw - dn);
+                break;
+            case 2: // a fan of four around the corner, each touching the planes through it
+                add(corner, corner + du + dn, corner + dw + dn);
+                add(corner, corner - du + dn, corner - dw + dn);
+                add(corner, corner + du - dn, corner - dw - dn);
+                add(corner, corner - du - dn, corner + dw - dn);
+                break;
+            default: // standing on the plane with an edge in it
+                add(corner, corner + du, corner + 0.5f * du + dn);
+            }
+        }
+        auto file = test::compileGroup(g);
+        const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
+        ASSERT_EQ(o.bounds_min()->x(), root.lo.x);
+        ASSERT_GE(o.depth(), 3u);
+        Geometries geo(test::sceneOf(file));
+        uint32_t count = uint32_t(g.triangles.size()) - special;
+        uint64_t hits = 0;
+        expectSameHits(
+            {&geo.bruteScalar, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar},
+            300'000 / kScale,
+            [&](size_t i, std::mt19937& r) {
+                const auto& t = g.triangles[special + r() % count].v;
+                glm::vec3 a = g.vertices[t[0]], b = g.vertices[t[1]], c = g.vertices[t[2]];
+                std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+                float x = unit(r), y = unit(r);
+                if (x + y > 1.0f) x = 1.0f - x, y = 1.0f - y;
+                glm::vec3 target = i % 3 == 0 ? a + x * (b - a) + y * (c - a) // inside
+                                   : i % 3 == 1 ? a + x * (b - a)             // on an edge
+                                                : (i % 2 ? a : c);            // a corner
+                // From close by (the walk's widening is smallest) and from outside the root.
+                float reach = i % 2 ? 0.05f : 1.5f;
+                glm::vec3 o = target + reach * (root.hi - root.lo) * test::randomDirection(r);
+                glm::vec3 d = target - o;
+                float l = glm::length(d);
+                return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
+            },
+            &hits);
+        EXPECT_GT(hits, 250'000u / kScale) << "the rays aim at triangles";
+    }
+}
+
 // Repeated and collinear points, slivers and nearly zero-area triangles: no NaN distances or
 // weights, finite normals, and the same hits as brute force.
 TEST(OctreeTrace, DegenerateTrianglesGiveNoNaNsAndNoHoles) {
