@@ -400,8 +400,9 @@ TEST(OctreeTrace, RaysAtTrianglesOnCellPlanesMatchBruteForce) {
                 glm::vec3 target = i % 3 == 0 ? a + x * (b - a) + y * (c - a) // inside
                                    : i % 3 == 1 ? a + x * (b - a)             // on an edge
                                                 : (i % 2 ? a : c);            // a corner
-                // From close by (the walk's widening is smallest) and from outside the root.
-                float reach = i % 2 ? 0.05f : 1.5f;
+                // From close by (the walk's widening is smallest), from outside the root and
+                // from far away (the origin's rounding is largest).
+                float reach = i % 4 == 3 ? 40.0f : i % 2 ? 0.05f : 1.5f;
                 glm::vec3 o = target + reach * (root.hi - root.lo) * test::randomDirection(r);
                 glm::vec3 d = target - o;
                 float l = glm::length(d);
