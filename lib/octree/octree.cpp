@@ -217,18 +217,18 @@ class LeafLists {
   public:
     explicit LeafLists(Octree& tree) : tree_(tree) {}
 
-    // Where `list` starts in tree.refs, appending it unless an equal list is there already.
-    uint32_t place(const std::vector<uint32_t>& list) {
+    // The leaf cell for `list`, appending the list unless an equal one is there already.
+    Cell place(const std::vector<uint32_t>& list) {
         uint64_t h = 1469598103934665603ull ^ list.size(); // FNV-1a over the references
         for (uint32_t r : list) h = (h ^ r) * 1099511628211ull;
         auto [lo, hi] = seen_.equal_range(h);
         for (auto it = lo; it != hi; ++it)
             if (std::equal(list.begin(), list.end(), tree_.refs.begin() + it->second))
-                return it->second;
+                return {it->second, static_cast<uint32_t>(list.size())};
         uint32_t first = static_cast<uint32_t>(tree_.refs.size());
         tree_.refs.insert(tree_.refs.end(), list.begin(), list.end());
         seen_.emplace(h, first);
-        return first;
+        return {first, static_cast<uint32_t>(list.size())};
     }
 
   private:
@@ -240,7 +240,7 @@ class LeafLists {
 // child's own block follows the blocks of the cells before it.
 void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree, LeafLists& lists) {
     if (!node.mask) {
-        tree.cells[slot] = {lists.place(node.refs), static_cast<uint32_t>(node.refs.size())};
+        tree.cells[slot] = lists.place(node.refs);
         tree.depth = std::max(tree.depth, level);
         return;
     }
@@ -253,6 +253,50 @@ void layout(const Node& node, uint32_t slot, uint32_t level, Octree& tree, LeafL
 }
 
 } // namespace
+
+void shortenLists(Octree& tree) {
+    std::vector<uint32_t> refs;
+    // Short leaves stay where they are; the padding moves to the end again.
+    std::vector<uint16_t> shortRefs = std::move(tree.shortRefs);
+    if (!shortRefs.empty()) shortRefs.resize(shortRefs.size() - kShortPadding);
+    std::unordered_map<uint32_t, Cell> moved; // where a 32-bit list started -> its new leaf
+    for (Cell& cell : tree.cells) {
+        if (isInner(cell.info) || isShortLeaf(cell.info)) continue;
+        auto [it, fresh] = moved.try_emplace(cell.first);
+        if (fresh) {
+            auto list = tree.refs.begin() + cell.first;
+            uint32_t count = cell.info, base = count ? list[0] : 0;
+            bool fits = count >= 1 && count <= kShortMaxCount && base <= kShortMaxBase &&
+                        list[count - 1] - base <= 0xFFFFu;
+            if (fits) {
+                it->second = {static_cast<uint32_t>(shortRefs.size()), kShort | base << 6 | count};
+                for (uint32_t i = 0; i < count; ++i)
+                    shortRefs.push_back(static_cast<uint16_t>(list[i] - base));
+            } else {
+                it->second = {static_cast<uint32_t>(refs.size()), count};
+                refs.insert(refs.end(), list, list + count);
+            }
+        }
+        cell = it->second;
+    }
+    if (!shortRefs.empty()) shortRefs.resize(shortRefs.size() + kShortPadding, 0);
+    tree.refs = std::move(refs);
+    tree.shortRefs = std::move(shortRefs);
+}
+
+bool leafRefs(const Octree& tree, const Cell& leaf, std::vector<uint32_t>& out) {
+    uint32_t count = leafCount(leaf.info);
+    if (isInner(leaf.info)) return false;
+    if (!isShortLeaf(leaf.info)) {
+        if (uint64_t{leaf.first} + count > tree.refs.size()) return false;
+        out.insert(out.end(), tree.refs.begin() + leaf.first, tree.refs.begin() + leaf.first + count);
+        return true;
+    }
+    if (uint64_t{leaf.first} + shortBlocks(count) > tree.shortRefs.size()) return false;
+    uint32_t base = shortBase(leaf.info);
+    for (uint32_t i = 0; i < count; ++i) out.push_back(shortRef(tree.shortRefs[leaf.first + i], base));
+    return true;
+}
 
 Octree build(const Input& input, const Options& options) {
     Octree tree;

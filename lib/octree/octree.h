@@ -19,6 +19,14 @@ struct Box {
 
 // Set in Cell::info of an inner cell; its low eight bits say which children exist.
 inline constexpr uint32_t kInner = 0x80000000u;
+// Set in Cell::info of a leaf whose list is stored as 16-bit values in Octree::shortRefs
+// (from Cell::first on): bits 0..5 hold its length (1..63), bits 6..29 a base, and value v
+// stands for reference base + v. Other leaves hold their length in info and list 32-bit
+// references in Octree::refs.
+inline constexpr uint32_t kShort = 0x40000000u;
+inline constexpr uint32_t kShortMaxCount = 63;
+inline constexpr uint32_t kShortMaxBase = (1u << 24) - 1u;
+
 // STARTRENDER DEPTH accepts 0..10.
 inline constexpr uint32_t kMaxScriptDepth = 10;
 // The deepest octree a scene file may hold, and the compiler's cap when the script gives no
@@ -34,6 +42,34 @@ struct Cell {
 
 inline bool isInner(uint32_t info) {
     return (info & kInner) != 0;
+}
+
+inline bool isShortLeaf(uint32_t info) {
+    return (info & (kInner | kShort)) == kShort;
+}
+
+// The number of references a leaf holds.
+inline uint32_t leafCount(uint32_t info) {
+    return (info & kShort) ? info & kShortMaxCount : info;
+}
+
+// shortRefs ends with this many zeros (when it is not empty), so that the walk can read every
+// list in whole blocks of eight values.
+inline constexpr uint32_t kShortPadding = 7;
+
+// The values from a short list's first to the end of its last block of eight: a valid file
+// holds all of them in shortRefs, and the walk treats a list that it does not as empty.
+inline uint32_t shortBlocks(uint32_t count) {
+    return (count + 7u) & ~7u;
+}
+
+inline uint32_t shortBase(uint32_t info) {
+    return (info >> 6) & kShortMaxBase;
+}
+
+// The reference a 16-bit value of a short leaf stands for.
+inline uint32_t shortRef(uint32_t value, uint32_t base) {
+    return base + value;
 }
 
 // The number of set bits in an 8-bit mask, by table: baseline x86-64 has no POPCNT.
@@ -106,14 +142,27 @@ struct Octree {
     Box bounds; // a cube holding every primitive with a margin
     std::vector<Cell> cells;
     std::vector<uint32_t> refs;
+    std::vector<uint16_t> shortRefs;
 };
 
 // Builds the octree, as RayStorm did, only for more than `minObjects` primitives. The root is a
 // cube around every primitive; a primitive goes into every child it touches, by an exact
 // triangle/sphere-box test widened by a small margin (so rounding never loses one); a cell
 // splits where the cost model says the split pays, never deeper than `maxDepth` (at most
-// kMaxDepth). The result does not depend on the number of threads building it.
+// kMaxDepth). Leaves list 32-bit references; leaves with the same list share it. The result
+// does not depend on the number of threads building it.
 Octree build(const Input& input, const Options& options);
+
+// Stores every leaf list that fits as 16-bit values (kShort): at most kShortMaxCount
+// references, the first at most kShortMaxBase, the last within 2^16 of the first. Meshes
+// number neighbouring triangles close together, so nearly every list fits and the lists
+// take half the bytes; the walk pays a few per cent for it (docs/performance.md). Leaves
+// that shared a list still share one.
+void shortenLists(Octree& tree);
+
+// The references of a leaf, whichever way it stores them; false if its list lies outside the
+// reference arrays.
+bool leafRefs(const Octree& tree, const Cell& leaf, std::vector<uint32_t>& out);
 
 // Whether triangle abc touches the closed box (separating axis test in double precision).
 bool triangleTouchesBox(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,

@@ -275,8 +275,31 @@ struct RefRange {
     uint32_t operator[](uint32_t i) const { return refs ? refs[first + i] : first + i; }
 };
 
-template <bool AnyHit>
-bool leafScalar(const GroupQuery& q, RefRange range, const RayData& r, float tMin, Nearest& best) {
+// The list of a short leaf (octree::kShort): `count` 16-bit values from `values` on.
+struct ShortRefRange {
+    const uint16_t* values;
+    uint32_t count, base;
+    uint32_t operator[](uint32_t i) const { return octree::shortRef(values[i], base); }
+};
+
+// The reference list of leaf cell (first, info), or false where it lies outside the arrays
+// (a corrupt file; see childrenInRange), by the SIMD walk's rule for short lists. `visit` is
+// called with a RefRange or ShortRefRange.
+template <class Visit>
+inline bool withLeafRefs(const GroupQuery& q, uint32_t first, uint32_t info, Visit&& visit) {
+    if (info & octree::kShort) {
+        uint32_t count = info & octree::kShortMaxCount;
+        uint32_t stored = static_cast<uint32_t>(q.view.shortRefs.size());
+        if (first > stored || octree::shortBlocks(count) > stored - first) return false;
+        return visit(ShortRefRange{q.view.shortRefs.data() + first, count, octree::shortBase(info)});
+    }
+    uint32_t stored = static_cast<uint32_t>(q.view.refs.size());
+    if (first > stored || info > stored - first) return false;
+    return visit(RefRange{q.view.refs.data(), first, info});
+}
+
+template <bool AnyHit, class Range>
+bool leafScalar(const GroupQuery& q, Range range, const RayData& r, float tMin, Nearest& best) {
     for (uint32_t i = 0; i < range.count; ++i) {
         uint32_t ref = range[i];
         if (ref == q.excluded || ref >= q.primitives) continue;
@@ -376,7 +399,6 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
               0,
               0};
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
-    const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
     // Every cell walked starts no later than the nearest hit so far: the root and a child met
     // by the ray before it, or one taken from the stack after the same test.
     while (true) {
@@ -384,12 +406,11 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
         const fb::OctreeCell& cell = gv.cells[cur.cell];
         uint32_t first = cell.first(), info = cell.info();
         if (!octree::isInner(info)) {
-            if (first <= refCount && info <= refCount - first) {
-                tally.tests += info;
-                if (leafScalar<AnyHit>(q, {gv.refs.data(), first, info}, r, tMin, best) &&
-                    AnyHit)
-                    return true;
-            }
+            bool done = withLeafRefs(q, first, info, [&](auto range) {
+                tally.tests += range.count;
+                return leafScalar<AnyHit>(q, range, r, tMin, best);
+            });
+            if (AnyHit && done) return true;
         } else if (childrenInRange(cur.level, first, octree::kBitCount[info & 0xFFu], cellCount)) {
             float tm[3], in[2][3], out[2][3];
             for (int a = 0; a < 3; ++a) {
@@ -495,6 +516,8 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
             v.boundsHi = toGlm(*o.bounds_max());
             v.cells = spanOf(o.cells());
             if (o.refs() && o.refs()->size() > 0) v.refs = {o.refs()->data(), o.refs()->size()};
+            if (o.short_refs() && o.short_refs()->size() > 0)
+                v.shortRefs = {o.short_refs()->data(), o.short_refs()->size()};
             groups_.push_back(v);
         }
 }

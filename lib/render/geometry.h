@@ -96,6 +96,7 @@ struct GroupView {
     glm::vec3 boundsLo{0.0f}, boundsHi{0.0f};
     std::span<const fb::OctreeCell> cells;
     std::span<const uint32_t> refs;
+    std::span<const uint16_t> shortRefs;
 };
 
 // Counts of intersection work, per thread.

@@ -129,8 +129,8 @@ bool triangles4(const GroupQuery& q, const uint32_t* refs, uint32_t lanes, const
 // A leaf four references at a time, straight from the reference array. The builder sorts
 // references, so spheres come first and the rest are triangles in runs of four; references
 // that are excluded or name no primitive (a corrupt file) drop out of their run's lanes.
-template <bool AnyHit>
-bool leaf(const GroupQuery& q, RefRange range, const RayData& r, float tMin, Nearest& best) {
+template <bool AnyHit, class Range>
+bool leaf(const GroupQuery& q, Range range, const RayData& r, float tMin, Nearest& best) {
     uint32_t i = 0;
     for (; i < range.count && range[i] < q.sphereCount; ++i) {
         uint32_t ref = range[i];
@@ -157,6 +157,24 @@ bool leaf(const GroupQuery& q, RefRange range, const RayData& r, float tMin, Nea
         if (AnyHit && done) return true;
     }
     return false;
+}
+
+// A short leaf (octree::kShort): its list decoded to 32-bit references, eight values at a
+// time, and then the leaf exactly as for a 32-bit list. The blocks of eight holding the list
+// lie in the array (octree::shortBlocks).
+template <bool AnyHit>
+bool shortLeaf(const GroupQuery& q, const uint16_t* values, uint32_t count, uint32_t base,
+               const RayData& r, float tMin, Nearest& best) {
+    alignas(16) uint32_t list[octree::kShortMaxCount + 1];
+    const __m128i zero = _mm_setzero_si128(), b = _mm_set1_epi32(static_cast<int>(base));
+    for (uint32_t i = 0; i < count; i += 8) {
+        __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(values + i));
+        _mm_store_si128(reinterpret_cast<__m128i*>(list + i),
+                        _mm_add_epi32(_mm_unpacklo_epi16(v, zero), b));
+        _mm_store_si128(reinterpret_cast<__m128i*>(list + i + 4),
+                        _mm_add_epi32(_mm_unpackhi_epi16(v, zero), b));
+    }
+    return leaf<AnyHit>(q, RefRange{list, 0, count}, r, tMin, best);
 }
 
 // The octree walk (Revelles et al. 2000, eight children at once): a cell carries the ray's
@@ -190,9 +208,11 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
         {0, 0, kAll, 0}, {kAll, 0, kAll, 0}, {0, kAll, kAll, 0}, {kAll, kAll, kAll, 0}};
     const uint8_t* order = kFrontToBack[r.signMask].data();
     const fb::OctreeCell* cells = gv.cells.data();
-    const uint32_t* refs = gv.refs.data();
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
+    const uint32_t* refs = gv.refs.data();
     const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
+    const uint16_t* shortRefs = gv.shortRefs.data();
+    const uint32_t shortCount = static_cast<uint32_t>(gv.shortRefs.size());
 
     Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
               _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f),
@@ -207,10 +227,21 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
         const fb::OctreeCell& cell = cells[cur.cell];
         uint32_t first = cell.first(), info = cell.info();
         if (!octree::isInner(info)) {
-            // Checked here rather than when the file is opened (see inSafeRange).
-            if (first <= refCount && info <= refCount - first) {
+            // The list's bounds are checked here rather than when the file is opened (see
+            // childrenInRange).
+            if (info & octree::kShort) {
+                uint32_t count = info & octree::kShortMaxCount;
+                if (first <= shortCount && octree::shortBlocks(count) <= shortCount - first) {
+                    tally.tests += count;
+                    if (shortLeaf<AnyHit>(q, shortRefs + first, count, octree::shortBase(info), r,
+                                          tMin, best) &&
+                        AnyHit)
+                        return true;
+                }
+            } else if (first <= refCount && info <= refCount - first) {
                 tally.tests += info;
-                if (leaf<AnyHit>(q, {refs, first, info}, r, tMin, best) && AnyHit) return true;
+                if (leaf<AnyHit>(q, RefRange{refs, first, info}, r, tMin, best) && AnyHit)
+                    return true;
             }
         } else if (childrenInRange(cur.level, first, bitCount(info & 0xFFu), cellCount)) {
             // The children are read next; fetch their block while their intervals are worked

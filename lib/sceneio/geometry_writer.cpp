@@ -60,6 +60,10 @@ std::optional<scene::Group> weldVertices(const scene::Group& g) {
     return w;
 }
 
+// The geometry of a group (primitives, vertices, normals, octree) that rsc tries to keep within
+// this many bytes per primitive, the target of docs/performance.md.
+constexpr size_t kBytesPerPrimitiveBudget = 48;
+
 } // namespace
 
 octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s) {
@@ -98,15 +102,24 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
         triangles.emplace_back(t.v[0], t.v[1], t.v[2], t.surface | (t.smooth ? 0x80000000u : 0u));
 
     octree::Octree tree = buildOctree(g, s);
+    // 16-bit lists cost the walk a few per cent (docs/performance.md), so a group keeps 32-bit
+    // lists while its geometry fits the budget and halves them where it would not.
+    size_t primitives = spheres.size() + triangles.size();
+    size_t bytes = spheres.size() * sizeof(fb::Sphere) +
+                   (vertices.size() + normals.size()) * sizeof(fb::Vec3) +
+                   triangles.size() * sizeof(fb::Triangle) +
+                   tree.cells.size() * sizeof(fb::OctreeCell) + tree.refs.size() * sizeof(uint32_t);
+    if (bytes > kBytesPerPrimitiveBudget * primitives) octree::shortenLists(tree);
     static_assert(sizeof(fb::OctreeCell) == sizeof(octree::Cell));
     std::vector<fb::OctreeCell> cells;
     cells.reserve(tree.cells.size());
     for (const octree::Cell& c : tree.cells) cells.emplace_back(c.first, c.info);
     fb::Vec3 lo = toFb(tree.bounds.lo), hi = toFb(tree.bounds.hi);
     auto refs = fbb.CreateVector(tree.refs);
+    auto shortRefs = fbb.CreateVector(tree.shortRefs);
     auto cellVector = fbb.CreateVectorOfStructs(cells);
     auto octreeTable = fb::CreateOctree(fbb, tree.built, tree.maxDepth, tree.depth, &lo, &hi, refs,
-                                        cellVector, tree.depthChosen);
+                                        cellVector, tree.depthChosen, shortRefs);
     return fb::CreateGroup(fbb, fbb.CreateVectorOfStructs(spheres),
                            fbb.CreateVectorOfStructs(vertices), fbb.CreateVectorOfStructs(normals),
                            fbb.CreateVectorOfStructs(triangles), octreeTable, g.actor ? static_cast<int32_t>(*g.actor) : -1);

@@ -43,21 +43,25 @@ std::vector<OctreeStats> octreeStats(const fb::SceneFile& file) {
             s.triangles = sizeOf(g.triangles());
             s.vertices = sizeOf(g.vertices());
             s.cells = sizeOf(o.cells());
-            s.storedRefs = sizeOf(o.refs());
+            uint64_t shortValues = sizeOf(o.short_refs()); // with the padding
+            s.shortRefs = shortValues > octree::kShortPadding ? shortValues - octree::kShortPadding : 0;
+            s.storedRefs = sizeOf(o.refs()) + s.shortRefs;
             if (o.cells())
                 for (const fb::OctreeCell* c : *o.cells()) {
                     if (octree::isInner(c->info())) {
                         ++s.innerCells;
                     } else {
                         ++s.leaves;
-                        s.refs += c->info();
-                        s.largestLeaf = std::max<uint64_t>(s.largestLeaf, c->info());
+                        uint32_t count = octree::leafCount(c->info());
+                        s.refs += count;
+                        s.largestLeaf = std::max<uint64_t>(s.largestLeaf, count);
                     }
                 }
             uint64_t primitives = s.spheres + s.triangles;
             if (primitives) s.refsPerPrimitive = double(s.refs) / double(primitives);
             if (s.leaves) s.refsPerLeaf = double(s.refs) / double(s.leaves);
-            s.octreeBytes = s.cells * sizeof(fb::OctreeCell) + s.storedRefs * sizeof(uint32_t);
+            s.octreeBytes = s.cells * sizeof(fb::OctreeCell) + sizeOf(o.refs()) * sizeof(uint32_t) +
+                            shortValues * sizeof(uint16_t);
             s.geometryBytes = s.octreeBytes + s.spheres * sizeof(fb::Sphere) +
                               (s.vertices + sizeOf(g.normals())) * sizeof(fb::Vec3) +
                               s.triangles * sizeof(fb::Triangle);
@@ -82,7 +86,7 @@ void printOctreeStats(const fb::SceneFile& file, std::ostream& out) {
             << " leaves)\n";
         out << "  references: " << s.refs << " (" << fixed(s.refsPerPrimitive) << " per primitive, "
             << fixed(s.refsPerLeaf) << " per leaf, at most " << s.largestLeaf << "; "
-            << s.storedRefs << " stored)\n";
+            << s.storedRefs << " stored, " << s.shortRefs << " of them in 16 bits)\n";
         out << "  bytes: " << s.geometryBytes;
         if (s.triangles)
             out << " (" << fixed(s.bytesPerTriangle) << " per triangle, octree "

@@ -19,6 +19,7 @@ struct OctreeStats {
     uint64_t cells = 0, innerCells = 0, leaves = 0;
     uint64_t refs = 0;       // held by the leaves, a leaf's list counted for every leaf
     uint64_t storedRefs = 0; // in the file: leaves with the same list share it
+    uint64_t shortRefs = 0;  // of those, stored as 16-bit values (short leaves; no padding)
     uint64_t largestLeaf = 0;
     double refsPerPrimitive = 0.0;
     double refsPerLeaf = 0.0;

@@ -16,7 +16,7 @@
 namespace rs::sceneio {
 
 // Bumped whenever the meaning of a field changes; readers refuse other versions.
-inline constexpr uint32_t kFormatVersion = 1;
+inline constexpr uint32_t kFormatVersion = 2; // 2: short leaves (OctreeCell)
 
 // Serialises a compiled program. `generator` names the tool that wrote it.
 std::vector<uint8_t> writeSceneFile(const scene::Program& program, const std::string& generator);

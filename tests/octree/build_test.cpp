@@ -37,6 +37,17 @@ octree::Options capped(uint32_t depth, uint32_t minObjects = 3) {
     return o;
 }
 
+// The references of a leaf, decoded from whichever array holds them.
+std::vector<uint32_t> refsOf(const octree::Octree& t, const octree::Cell& leaf) {
+    std::vector<uint32_t> list;
+    EXPECT_TRUE(octree::leafRefs(t, leaf, list)) << "a leaf's list lies in the arrays";
+    return list;
+}
+
+size_t storedRefs(const octree::Octree& t) {
+    return t.refs.size() + (t.shortRefs.empty() ? 0 : t.shortRefs.size() - octree::kShortPadding);
+}
+
 // Visits every cell with its box and depth.
 void walk(const octree::Octree& t,
           const std::function<void(uint32_t, const octree::Box&, uint32_t)>& f, uint32_t cell = 0,
@@ -69,7 +80,8 @@ TEST(OctreeBuild, DepthCapsTheTree) {
     ASSERT_TRUE(flat.built);
     EXPECT_EQ(flat.cells.size(), 1u);
     EXPECT_EQ(flat.depth, 0u);
-    EXPECT_EQ(flat.refs.size(), mesh.triangles.size());
+    EXPECT_EQ(flat.refs.size(), mesh.triangles.size()) << "too many for a short leaf";
+    EXPECT_TRUE(flat.shortRefs.empty());
     for (uint32_t d : {1u, 2u, 3u, 10u}) {
         octree::Octree t = octree::build(s.input(), capped(d));
         EXPECT_LE(t.depth, d);
@@ -82,7 +94,7 @@ TEST(OctreeBuild, DepthCapsTheTree) {
     EXPECT_EQ(deep.maxDepth, octree::kMaxDepth);
     EXPECT_GT(deep.depth, 3u) << "16k triangles are worth more than RayStorm's default depth";
     EXPECT_LE(deep.depth, octree::kMaxDepth);
-    EXPECT_LT(double(deep.refs.size()) / mesh.triangles.size(), 4.5) << "references per triangle";
+    EXPECT_LT(double(storedRefs(deep)) / mesh.triangles.size(), 4.5) << "references per triangle";
 }
 
 // Where splitting cannot separate the primitives (every triangle crosses the whole scene) the
@@ -149,10 +161,8 @@ TEST(OctreeBuild, EveryPrimitiveIsInEveryLeafItTouches) {
             cell = t.cells[cell].first + octree::childSlot(mask, child);
             box = octree::childBox(box, child);
         }
-        const octree::Cell& leaf = t.cells[cell];
-        if (!std::binary_search(t.refs.begin() + leaf.first,
-                                t.refs.begin() + leaf.first + leaf.info, ref))
-            ++missing;
+        std::vector<uint32_t> list = refsOf(t, t.cells[cell]);
+        if (!std::binary_search(list.begin(), list.end(), ref)) ++missing;
     };
     uint32_t spheres = uint32_t(s.spheres.size());
     for (uint32_t i = 0; i < s.triangles.size(); ++i) {
@@ -186,25 +196,92 @@ TEST(OctreeBuild, LeavesWithTheSameReferencesShareOneList) {
     Soup s = fromGroup(g);
     octree::Octree t = octree::build(s.input(), octree::Options{});
     ASSERT_TRUE(t.built);
-    std::map<std::vector<uint32_t>, uint32_t> placed;
-    std::vector<bool> used(t.refs.size(), false);
+    std::map<std::vector<uint32_t>, std::pair<uint32_t, uint32_t>> placed;
+    std::vector<bool> used(t.refs.size(), false), usedShort(t.shortRefs.size(), false);
     size_t held = 0, shared = 0;
     for (const octree::Cell& c : t.cells) {
         if (octree::isInner(c.info)) continue;
-        ASSERT_LE(c.first + c.info, t.refs.size());
-        std::vector<uint32_t> list(t.refs.begin() + c.first, t.refs.begin() + c.first + c.info);
-        auto [it, fresh] = placed.emplace(list, c.first);
-        EXPECT_EQ(it->second, c.first) << "an equal list is stored twice";
+        std::vector<uint32_t> list = refsOf(t, c);
+        auto [it, fresh] = placed.emplace(list, std::pair(c.first, c.info));
+        EXPECT_EQ(it->second, std::pair(c.first, c.info)) << "an equal list is stored twice";
         shared += !fresh;
-        held += c.info;
-        for (uint32_t i = 0; i < c.info; ++i) used[c.first + i] = true;
+        held += list.size();
+        std::vector<bool>& marks = octree::isShortLeaf(c.info) ? usedShort : used;
+        for (uint32_t i = 0; i < list.size(); ++i) marks[c.first + i] = true;
     }
     EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << "references no leaf holds";
+    EXPECT_EQ(std::count(usedShort.begin(), usedShort.end(), false), 0);
     EXPECT_GT(shared, 3u) << "leaves beside the big triangles hold only them";
     size_t distinct = 0;
     for (const auto& [list, first] : placed) distinct += list.size();
-    EXPECT_EQ(t.refs.size(), distinct);
-    EXPECT_LT(t.refs.size(), held);
+    EXPECT_EQ(storedRefs(t), distinct);
+    EXPECT_LT(storedRefs(t), held);
+}
+
+// shortenLists stores a leaf's list in 16 bits where it fits (at most 63 references within
+// 2^16 of the first) and leaves it in 32 bits otherwise; every leaf still holds exactly its
+// references, and leaves that shared a list still share one. Two clusters of triangles 70 000
+// apart in number share cells with some spheres and with each other: the leaves holding
+// both need 32 bits.
+TEST(OctreeBuild, ShortenedListsHoldTheSameReferences) {
+    Soup s;
+    for (int i = 0; i < 100; ++i) s.spheres.push_back({glm::vec3(0.01f * i, 0.0f, 0.0f), 0.02f});
+    std::mt19937 rng(6);
+    auto cluster = [&](glm::vec3 centre, int count) {
+        for (int i = 0; i < count; ++i) {
+            uint32_t b = uint32_t(s.vertices.size());
+            glm::vec3 p = centre + test::randomInBox(rng, glm::vec3(-0.5f), glm::vec3(0.5f));
+            s.vertices.insert(s.vertices.end(), {p, p + 0.01f * test::randomDirection(rng),
+                                                 p + 0.01f * test::randomDirection(rng)});
+            s.triangles.push_back({b, b + 1, b + 2});
+        }
+    };
+    cluster(glm::vec3(0.5f, 0.0f, 0.0f), 1000);  // triangles 0..999, among the spheres
+    cluster(glm::vec3(5.0f, 0.0f, 0.0f), 69000); // 1000..69999, on their own
+    cluster(glm::vec3(0.5f, 0.0f, 0.0f), 1000);  // 70000..70999, with the first cluster
+    octree::Octree t = octree::build(s.input(), octree::Options{});
+    ASSERT_TRUE(t.built);
+    ASSERT_TRUE(t.shortRefs.empty()) << "build stores 32-bit lists";
+    octree::Octree shortened = t;
+    octree::shortenLists(shortened);
+    ASSERT_EQ(shortened.cells.size(), t.cells.size());
+    size_t shortLeaves = 0, longLeaves = 0, mixedShort = 0;
+    std::map<std::pair<uint32_t, uint32_t>, std::pair<uint32_t, uint32_t>> sharing;
+    for (size_t i = 0; i < t.cells.size(); ++i) {
+        const octree::Cell &before = t.cells[i], &after = shortened.cells[i];
+        if (octree::isInner(before.info)) {
+            EXPECT_EQ(after.first, before.first);
+            EXPECT_EQ(after.info, before.info);
+            continue;
+        }
+        std::vector<uint32_t> list = refsOf(t, before);
+        EXPECT_EQ(refsOf(shortened, after), list) << "cell " << i;
+        EXPECT_EQ(octree::leafCount(after.info), list.size());
+        bool fits = list.size() <= octree::kShortMaxCount && list.back() - list.front() <= 0xFFFFu;
+        EXPECT_EQ(octree::isShortLeaf(after.info), fits) << "cell " << i;
+        if (fits) {
+            ++shortLeaves;
+            mixedShort += list.front() < 100 && list.back() >= 100;
+        } else {
+            ++longLeaves;
+        }
+        auto [it, fresh] = sharing.emplace(std::pair(before.first, before.info),
+                                           std::pair(after.first, after.info));
+        EXPECT_EQ(it->second, std::pair(after.first, after.info)) << "a shared list is split";
+    }
+    EXPECT_GT(shortLeaves, 1000u);
+    EXPECT_GT(mixedShort, 3u) << "spheres and triangles in one short list";
+    EXPECT_GT(longLeaves, 10u) << "triangles 70 000 apart in one leaf";
+    EXPECT_EQ(storedRefs(shortened), t.refs.size()) << "nothing stored twice or dropped";
+    ASSERT_GE(shortened.shortRefs.size(), octree::kShortPadding);
+    EXPECT_TRUE(std::all_of(shortened.shortRefs.end() - octree::kShortPadding,
+                            shortened.shortRefs.end(), [](uint16_t v) { return v == 0; }))
+        << "the padding";
+    EXPECT_LT(shortened.refs.size() * 4 + shortened.shortRefs.size() * 2, t.refs.size() * 3);
+    octree::Octree again = shortened;
+    octree::shortenLists(again);
+    EXPECT_EQ(again.refs, shortened.refs) << "shortening twice changes nothing";
+    EXPECT_EQ(again.shortRefs, shortened.shortRefs);
 }
 
 // A triangle that lies in a split plane, or touches one from one side, is kept out of the
@@ -234,11 +311,10 @@ TEST(OctreeBuild, ATriangleTouchingASplitPlaneStaysOnItsSide) {
         walk(t, [&](uint32_t cell, const octree::Box& box, uint32_t) {
             const octree::Cell& cl = t.cells[cell];
             if (octree::isInner(cl.info)) return;
+            std::vector<uint32_t> list = refsOf(t, cl);
             for (uint32_t k = 0; k < 3; ++k) {
                 uint32_t ref = spheres + first + k;
-                if (!std::binary_search(t.refs.begin() + cl.first,
-                                        t.refs.begin() + cl.first + cl.info, ref))
-                    continue;
+                if (!std::binary_search(list.begin(), list.end(), ref)) continue;
                 (box.lo.x >= mid ? above : below)[k]++;
             }
         });
@@ -274,10 +350,9 @@ TEST(OctreeBuild, LayoutIsWhatTheSceneFilePromises) {
             ASSERT_GT(c.first, i) << "children come after their parent";
             for (uint32_t k = 0; k < octree::kBitCount[mask]; ++k) ++parents[c.first + k];
         } else {
-            ASSERT_GE(c.info, 1u) << "no empty leaves are stored";
-            ASSERT_LE(c.first + c.info, t.refs.size());
-            EXPECT_TRUE(
-                std::is_sorted(t.refs.begin() + c.first, t.refs.begin() + c.first + c.info));
+            std::vector<uint32_t> list = refsOf(t, c);
+            ASSERT_GE(list.size(), 1u) << "no empty leaves are stored";
+            EXPECT_TRUE(std::is_sorted(list.begin(), list.end()));
         }
     }
     for (uint32_t i = 1; i < parents.size(); ++i) ASSERT_EQ(parents[i], 1) << "cell " << i;
@@ -294,6 +369,7 @@ TEST(OctreeBuild, BuildIsDeterministic) {
     EXPECT_EQ(0,
               std::memcmp(a.cells.data(), b.cells.data(), a.cells.size() * sizeof(octree::Cell)));
     EXPECT_EQ(a.refs, b.refs);
+    EXPECT_EQ(a.shortRefs, b.shortRefs);
 }
 
 TEST(OctreeBuild, TriangleBoxTestIsExactOnTouchingAndSeparatedCases) {

@@ -19,7 +19,8 @@ namespace {
 
 // A scene file with one triangle and one sphere and the octree given as raw cells.
 std::vector<uint8_t> rawFile(const std::vector<fb::OctreeCell>& cells,
-                             const std::vector<uint32_t>& refs) {
+                             const std::vector<uint32_t>& refs,
+                             const std::vector<uint16_t>& shortRefs = {}) {
     flatbuffers::FlatBufferBuilder fbb;
     fb::Vec3 one(1, 1, 1), zero(0, 0, 0);
     std::vector<flatbuffers::Offset<fb::Surface>> surfaces = {
@@ -29,7 +30,8 @@ std::vector<uint8_t> rawFile(const std::vector<fb::OctreeCell>& cells,
     std::vector<fb::Triangle> triangles = {fb::Triangle(0, 1, 2, 0)};
     fb::Vec3 lo(-0.5f, -0.5f, -0.5f), hi(1.5f, 1.5f, 1.5f);
     auto octree = fb::CreateOctree(fbb, true, octree::kMaxDepth, octree::kMaxDepth, &lo, &hi,
-                                   fbb.CreateVector(refs), fbb.CreateVectorOfStructs(cells), true);
+                                   fbb.CreateVector(refs), fbb.CreateVectorOfStructs(cells), true,
+                                   fbb.CreateVector(shortRefs));
     std::vector<flatbuffers::Offset<fb::Group>> groups = {fb::CreateGroup(
         fbb, fbb.CreateVectorOfStructs(spheres), fbb.CreateVectorOfStructs(vertices), 0,
         fbb.CreateVectorOfStructs(triangles), octree)};
@@ -81,13 +83,35 @@ TEST(OctreeFile, ValidTreesUpToTheDepthLimitLoadAndTrace) {
         sceneio::SceneFile::fromBuffer(rawFile({fb::OctreeCell(0, 2)}, {0, 1}), "raw.rsb");
     ASSERT_TRUE(leafOnly) << leafOnly.error().message;
     EXPECT_GT(traceSome(*leafOnly, 2000), 0u);
+    // A short leaf: values 0 and 1 from base 0 are the sphere and the triangle. From base 1
+    // they are the triangle and no primitive. The list is followed by the array's padding.
+    for (uint32_t base : {0u, 1u}) {
+        auto shortLeaf = sceneio::SceneFile::fromBuffer(
+            rawFile({fb::OctreeCell(0, octree::kShort | base << 6 | 2u)}, {},
+                    {0, 1, 0, 0, 0, 0, 0, 0, 0}),
+            "raw.rsb");
+        ASSERT_TRUE(shortLeaf) << shortLeaf.error().message;
+        size_t full = traceSome(*leafOnly, 2000), got = traceSome(*shortLeaf, 2000);
+        if (base == 0)
+            EXPECT_EQ(got, full);
+        else
+            EXPECT_LT(got, full) << "the sphere is not in the leaf";
+        EXPECT_GT(got, 0u);
+    }
 }
 
 // The file is opened without reading the cells and references; the walk checks them. Trees
 // that would loop, overflow the stack or read out of bounds are traced safely, and what they
 // reach still comes out right.
 TEST(OctreeFile, CorruptTreesAreTracedSafely) {
-    std::vector<std::pair<std::vector<fb::OctreeCell>, std::vector<uint32_t>>> corrupt = {
+    struct Corrupt {
+        std::vector<fb::OctreeCell> cells;
+        std::vector<uint32_t> refs;
+        std::vector<uint16_t> shortRefs = {};
+    };
+    const uint32_t kShort = octree::kShort;
+    const std::vector<uint16_t> padded = {0, 1, 0, 0, 0, 0, 0, 0, 0};
+    std::vector<Corrupt> corrupt = {
         {chain(octree::kMaxDepth + 4), {0, 1}},                // too deep
         {{fb::OctreeCell(0, octree::kInner | 0xFFu)}, {0, 1}}, // its own children
         {{fb::OctreeCell(1, octree::kInner | 3u), fb::OctreeCell(0, 2)},
@@ -97,10 +121,18 @@ TEST(OctreeFile, CorruptTreesAreTracedSafely) {
         {{fb::OctreeCell(0, 0xFFFFFFF)}, {0, 1}},
         {{fb::OctreeCell(0, 2)}, {0, 7}}, // no primitive 7
         {{fb::OctreeCell(0xFFFFFFF0u, octree::kInner | 0xFFu)}, {}},
+        {{fb::OctreeCell(2, kShort | 2u)}, {}, padded},            // short list past the end
+        {{fb::OctreeCell(0, kShort | 2u)}, {}, {0, 1}},            // without the padding
+        {{fb::OctreeCell(0, kShort | 63u)}, {0, 1}, padded},       // longer than stored
+        {{fb::OctreeCell(0xFFFFFFFFu, kShort | 1u)}, {}, padded},
+        {{fb::OctreeCell(0, kShort | 0xFFFFFFu << 6 | 2u)}, {}, padded}, // no such primitives
+        {{fb::OctreeCell(0, kShort | 2u)}, {}, {1, 0, 0, 0, 0, 0, 0, 0, 0}}, // out of order
+        {{fb::OctreeCell(0, kShort | 2u)}, {}, {0xFFFF, 0xFFFF, 0, 0, 0, 0, 0, 0, 0}},
+        {{fb::OctreeCell(0, kShort | 0u)}, {}, padded},            // empty
     };
     for (size_t i = 0; i < corrupt.size(); ++i) {
-        auto file =
-            sceneio::SceneFile::fromBuffer(rawFile(corrupt[i].first, corrupt[i].second), "raw.rsb");
+        auto file = sceneio::SceneFile::fromBuffer(
+            rawFile(corrupt[i].cells, corrupt[i].refs, corrupt[i].shortRefs), "raw.rsb");
         ASSERT_TRUE(file) << i << ": " << file.error().message;
         traceSome(*file, 500);
     }
@@ -115,38 +147,46 @@ TEST(OctreeFile, CorruptTreesAreTracedSafely) {
 }
 
 // Every byte of the cells and references of a compiled mesh flipped in turn: refused, or
-// traced safely.
+// traced safely. A closed mesh keeps 32-bit lists; a soup of big crossing triangles needs too
+// many references for the budget and gets 16-bit lists (sceneio's writer).
 TEST(OctreeFile, EveryByteFlipInTheOctreeIsRefusedOrTracedSafely) {
-    scene::Group g = test::tessellatedSphere(6, 10, glm::vec3(0), 1.0f);
-    g.spheres.push_back({glm::vec3(0.2f), 0.3f, 0});
-    sceneio::SceneFile file = test::compileGroup(g);
-    const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
-    ASSERT_TRUE(o.built());
-    ASSERT_GT(o.cells()->size(), 8u);
-    std::vector<uint8_t> bytes(file.bytes().begin(), file.bytes().end());
-    auto offset = [&](const void* p) {
-        return size_t(static_cast<const uint8_t*>(p) - file.bytes().data());
-    };
-    std::vector<std::pair<size_t, size_t>> ranges = {
-        {offset(o.cells()->Data()), o.cells()->size() * sizeof(fb::OctreeCell)},
-        {offset(o.refs()->Data()), o.refs()->size() * 4},
-        {offset(o.bounds_min()), 24}};
-    size_t refused = 0, traced = 0;
-    for (auto [start, length] : ranges)
-        for (size_t i = start; i < start + length; ++i) {
-            std::vector<uint8_t> flipped = bytes;
-            flipped[i] ^= 0xFF;
-            auto mutant = sceneio::SceneFile::fromBuffer(std::move(flipped), "mutant.rsb");
-            if (!mutant) {
-                EXPECT_FALSE(mutant.error().message.empty());
-                ++refused;
-                continue;
+    scene::Group mesh = test::tessellatedSphere(6, 10, glm::vec3(0), 1.0f);
+    mesh.spheres.push_back({glm::vec3(0.2f), 0.3f, 0});
+    std::mt19937 rng(8);
+    scene::Group soup = test::randomSoup(rng, 30, 5);
+    for (bool shortLists : {false, true}) {
+        SCOPED_TRACE(shortLists ? "16-bit lists" : "32-bit lists");
+        sceneio::SceneFile file = test::compileGroup(shortLists ? soup : mesh);
+        const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
+        ASSERT_TRUE(o.built());
+        ASSERT_GT(o.cells()->size(), 8u);
+        ASSERT_EQ(o.short_refs()->size() > 0, shortLists);
+        std::vector<uint8_t> bytes(file.bytes().begin(), file.bytes().end());
+        auto offset = [&](const void* p) {
+            return size_t(static_cast<const uint8_t*>(p) - file.bytes().data());
+        };
+        std::vector<std::pair<size_t, size_t>> ranges = {
+            {offset(o.cells()->Data()), o.cells()->size() * sizeof(fb::OctreeCell)},
+            {offset(o.refs()->Data()), o.refs()->size() * 4},
+            {offset(o.short_refs()->Data()), o.short_refs()->size() * 2},
+            {offset(o.bounds_min()), 24}};
+        size_t refused = 0, traced = 0;
+        for (auto [start, length] : ranges)
+            for (size_t i = start; i < start + length; ++i) {
+                std::vector<uint8_t> flipped = bytes;
+                flipped[i] ^= 0xFF;
+                auto mutant = sceneio::SceneFile::fromBuffer(std::move(flipped), "mutant.rsb");
+                if (!mutant) {
+                    EXPECT_FALSE(mutant.error().message.empty());
+                    ++refused;
+                    continue;
+                }
+                traceSome(*mutant, 20);
+                ++traced;
             }
-            traceSome(*mutant, 20);
-            ++traced;
-        }
-    EXPECT_GT(refused, 0u) << "flipped bounds";
-    EXPECT_GT(traced, 0u);
+        EXPECT_GT(refused, 0u) << "flipped bounds";
+        EXPECT_GT(traced, 0u);
+    }
 }
 
 TEST(OctreeFile, StatisticsDescribeTheTree) {
@@ -164,6 +204,7 @@ TEST(OctreeFile, StatisticsDescribeTheTree) {
     EXPECT_GE(s.refsPerPrimitive, 1.0);
     EXPECT_LE(s.storedRefs, s.refs) << "a shared list is stored once";
     EXPECT_GE(s.storedRefs, s.triangles) << "every triangle is in some leaf";
+    EXPECT_EQ(s.shortRefs, 0u) << "within the budget: 32-bit lists";
     EXPECT_LT(s.bytesPerTriangle, 48.0) << [&] {
         std::ostringstream o;
         sceneio::printOctreeStats(file.root(), o);
@@ -175,6 +216,32 @@ TEST(OctreeFile, StatisticsDescribeTheTree) {
               std::string::npos)
         << text.str();
     EXPECT_NE(text.str().find("per triangle"), std::string::npos);
+}
+
+// A group whose geometry would take more than 48 bytes per primitive with 32-bit lists gets
+// 16-bit lists, and the statistics count them at two bytes.
+TEST(OctreeFile, GroupsOverTheBudgetStoreSixteenBitLists) {
+    std::mt19937 rng(9);
+    scene::Group soup = test::randomSoup(rng, 2000, 0);
+    sceneio::SceneFile file = test::compileGroup(soup);
+    const fb::Group& g = *test::sceneOf(file).groups()->Get(0);
+    const fb::Octree& o = *g.octree();
+    auto stats = sceneio::octreeStats(file.root());
+    ASSERT_EQ(stats.size(), 1u);
+    const sceneio::OctreeStats& s = stats[0];
+    EXPECT_GT(s.shortRefs, s.storedRefs * 9 / 10) << "nearly every list fits 16 bits";
+    EXPECT_EQ(s.shortRefs + octree::kShortPadding, o.short_refs()->size()) << "and the padding";
+    EXPECT_EQ(s.storedRefs, s.shortRefs + o.refs()->size());
+    uint64_t bytes = g.vertices()->size() * 12 + g.triangles()->size() * 16 +
+                     o.cells()->size() * 8 + o.refs()->size() * 4 + o.short_refs()->size() * 2;
+    EXPECT_EQ(s.geometryBytes, bytes);
+    uint64_t withWideLists = bytes + s.shortRefs * 2 - octree::kShortPadding * 2;
+    EXPECT_GT(withWideLists, 48u * s.triangles) << "32-bit lists would exceed the budget";
+    std::ostringstream text;
+    sceneio::printOctreeStats(file.root(), text);
+    EXPECT_NE(text.str().find(std::to_string(s.shortRefs) + " of them in 16 bits"),
+              std::string::npos)
+        << text.str();
 }
 
 std::string triangles(int n) {

@@ -107,6 +107,8 @@ TEST(OctreeTrace, RandomRaysFindTheSameNearestHitAsBruteForce) {
     std::mt19937 rng(1);
     auto file = test::compileGroup(test::randomSoup(rng, 400, 40));
     ASSERT_TRUE(test::sceneOf(file).groups()->Get(0)->octree()->built());
+    ASSERT_GT(test::sceneOf(file).groups()->Get(0)->octree()->short_refs()->size(), 0u)
+        << "a soup of big triangles is over the budget: 16-bit lists";
     Geometries g(test::sceneOf(file));
     // Rays from inside and outside the soup, towards random points of it.
     const size_t rays = 1'000'000 / kScale;
@@ -215,6 +217,8 @@ TEST(OctreeTrace, OccludedAgreesWithTheNearestHits) {
 TEST(OctreeTrace, ClosedMeshHasNoHolesAtVerticesAndEdges) {
     scene::Group sphere = test::tessellatedSphere(48, 96, glm::vec3(0.25f, -0.5f, 0.125f), 2.0f);
     auto file = test::compileGroup(sphere);
+    ASSERT_EQ(test::sceneOf(file).groups()->Get(0)->octree()->short_refs()->size(), 0u)
+        << "a closed mesh is within the budget: 32-bit lists";
     Geometries g(test::sceneOf(file));
     const size_t rays = 1'000'000 / kScale;
     std::atomic<size_t> escapes{0}, scalarEscapes{0}, mismatches{0};
@@ -466,6 +470,49 @@ TEST(OctreeTrace, DegenerateTrianglesGiveNoNaNsAndNoHoles) {
         }
     }
     EXPECT_EQ(bad, 0u);
+}
+
+// A group with leaves of both kinds: small triangles numbered 70 000 apart share cells with
+// each other (32-bit lists) and with spheres (16-bit lists where they fit), and the far
+// cluster between them keeps the group over the budget.
+TEST(OctreeTrace, SixteenAndThirtyTwoBitListsInOneGroupMatchBruteForce) {
+    std::mt19937 rng(11);
+    scene::Group g;
+    for (int i = 0; i < 50; ++i)
+        g.spheres.push_back(
+            {test::randomInBox(rng, glm::vec3(-0.5f), glm::vec3(0.5f)), 0.03f, 0});
+    auto cluster = [&](glm::vec3 centre, float size, int count) {
+        for (int i = 0; i < count; ++i) {
+            uint32_t b = uint32_t(g.vertices.size());
+            glm::vec3 p = centre + test::randomInBox(rng, glm::vec3(-size), glm::vec3(size));
+            g.vertices.insert(g.vertices.end(), {p, p + 0.05f * test::randomDirection(rng),
+                                                 p + 0.05f * test::randomDirection(rng)});
+            g.triangles.push_back({{b, b + 1, b + 2}, 0, false});
+        }
+    };
+    cluster(glm::vec3(0.0f), 0.5f, 500);
+    cluster(glm::vec3(20.0f), 2.0f, 70000);
+    cluster(glm::vec3(0.0f), 0.5f, 500);
+    auto file = test::compileGroup(g);
+    const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
+    size_t shortLeaves = 0, longLeaves = 0;
+    for (const fb::OctreeCell* c : *o.cells())
+        if (!octree::isInner(c->info())) (octree::isShortLeaf(c->info()) ? shortLeaves : longLeaves)++;
+    ASSERT_GT(shortLeaves, 100u);
+    ASSERT_GT(longLeaves, 100u);
+    Geometries geo(test::sceneOf(file));
+    uint64_t hits = 0;
+    expectSameHits(
+        {&geo.bruteFast, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar}, 10'000 / kScale,
+        [](size_t i, std::mt19937& r) {
+            glm::vec3 o = test::randomInBox(r, glm::vec3(i % 2 ? -0.6f : -3.0f),
+                                            glm::vec3(i % 2 ? 0.6f : 3.0f));
+            glm::vec3 d = test::randomInBox(r, glm::vec3(-0.5f), glm::vec3(0.5f)) - o;
+            float l = glm::length(d);
+            return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
+        },
+        &hits);
+    EXPECT_GT(hits, 10'000u / kScale / 4) << "of the rays hit something";
 }
 
 // DEPTH 0 (one leaf) and MINOBJECTS (no octree at all) still trace the same hits.

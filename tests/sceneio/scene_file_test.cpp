@@ -54,8 +54,8 @@ TEST(SceneFile, DumpShowsEveryFieldStably) {
     std::vector<uint8_t> bytes = compiledBytes();
     ASSERT_FALSE(bytes.empty());
     std::string text = dumpText(bytes);
-    for (const char* expected :
-         {"format_version: 1", "source: \"test.ray\"", "scenes: 1", "surfaces: 2", "name: \"floor\"",
+    for (const std::string& expected : std::initializer_list<std::string>{
+             "format_version: " + std::to_string(sceneio::kFormatVersion), "source: \"test.ray\"", "scenes: 1", "surfaces: 2", "name: \"floor\"",
           "diffuse: {x: 0.784313738, y: 0.784313738, z: 0.784313738}", "refrindex: 1.39999998",
           "kind: \"Spot\"", "cos_angle: 0.866025388", "spheres: 3",
           "[0]: {center: {x: 0, y: 1, z: 0}, radius: 1, surface: 1}", "triangles: 2",
@@ -70,7 +70,7 @@ TEST(SceneFile, JsonDumpIsValidLookingJson) {
     std::string json = dumpText(compiledBytes(), sceneio::DumpFormat::Json);
     ASSERT_FALSE(json.empty());
     EXPECT_EQ(json.front(), '{');
-    EXPECT_NE(json.find("\"format_version\": 1"), std::string::npos);
+    EXPECT_NE(json.find("\"format_version\": " + std::to_string(sceneio::kFormatVersion)), std::string::npos);
     EXPECT_NE(json.find("\"spheres\": ["), std::string::npos);
     EXPECT_NE(json.find("\"kind\": \"Spot\""), std::string::npos);
     int depth = 0;
