@@ -142,7 +142,7 @@ struct Octree {
     Box bounds; // a cube holding every primitive with a margin
     std::vector<Cell> cells;
     std::vector<uint32_t> refs;
-    std::vector<uint16_t> shortRefs;
+    std::vector<uint16_t> shortRefs; // short leaves' lists, then kShortPadding zeros (shortenLists)
 };
 
 // Builds the octree, as RayStorm did, only for more than `minObjects` primitives. The root is a
