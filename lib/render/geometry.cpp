@@ -282,19 +282,13 @@ struct ShortRefRange {
     uint32_t operator[](uint32_t i) const { return octree::shortRef(values[i], base); }
 };
 
-// The reference list of leaf cell (first, info), or false where it lies outside the arrays
-// (a corrupt file; see childrenInRange), by the SIMD walk's rule for short lists. `visit` is
-// called with a RefRange or ShortRefRange.
+// Calls `visit` with the reference list of leaf cell (first, info): a RefRange, or a
+// ShortRefRange for a short leaf.
 template <class Visit>
 inline bool withLeafRefs(const GroupQuery& q, uint32_t first, uint32_t info, Visit&& visit) {
-    if (info & octree::kShort) {
-        uint32_t count = info & octree::kShortMaxCount;
-        uint32_t stored = static_cast<uint32_t>(q.view.shortRefs.size());
-        if (first > stored || octree::shortBlocks(count) > stored - first) return false;
-        return visit(ShortRefRange{q.view.shortRefs.data() + first, count, octree::shortBase(info)});
-    }
-    uint32_t stored = static_cast<uint32_t>(q.view.refs.size());
-    if (first > stored || info > stored - first) return false;
+    if (info & octree::kShort)
+        return visit(ShortRefRange{q.view.shortRefs.data() + first, info & octree::kShortMaxCount,
+                                   octree::shortBase(info)});
     return visit(RefRange{q.view.refs.data(), first, info});
 }
 
@@ -320,6 +314,15 @@ bool leafScalar(const GroupQuery& q, Range range, const RayData& r, float tMin, 
 inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t children,
                             uint32_t cellCount) {
     return level < octree::kMaxDepth && uint64_t{first} + children <= cellCount;
+}
+
+// Whether the list of leaf cell (first, info) lies in its array: `refs`, or for a short leaf
+// the blocks of eight values of `short_refs` that the SIMD walk reads (octree::shortBlocks).
+inline bool leafInRange(const GroupView& gv, uint32_t first, uint32_t info) {
+    if (info & octree::kShort)
+        return uint64_t{first} + octree::shortBlocks(info & octree::kShortMaxCount) <=
+               gv.shortRefs.size();
+    return uint64_t{first} + info <= gv.refs.size();
 }
 
 // A walk's counts, kept in registers and added to the thread's counters when it ends.
@@ -406,11 +409,13 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
         const fb::OctreeCell& cell = gv.cells[cur.cell];
         uint32_t first = cell.first(), info = cell.info();
         if (!octree::isInner(info)) {
-            bool done = withLeafRefs(q, first, info, [&](auto range) {
-                tally.tests += range.count;
-                return leafScalar<AnyHit>(q, range, r, tMin, best);
-            });
-            if (AnyHit && done) return true;
+            if (leafInRange(gv, first, info)) {
+                bool done = withLeafRefs(q, first, info, [&](auto range) {
+                    tally.tests += range.count;
+                    return leafScalar<AnyHit>(q, range, r, tMin, best);
+                });
+                if (AnyHit && done) return true;
+            }
         } else if (childrenInRange(cur.level, first, octree::kBitCount[info & 0xFFu], cellCount)) {
             float tm[3], in[2][3], out[2][3];
             for (int a = 0; a < 3; ++a) {

@@ -210,9 +210,7 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     const fb::OctreeCell* cells = gv.cells.data();
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
     const uint32_t* refs = gv.refs.data();
-    const uint32_t refCount = static_cast<uint32_t>(gv.refs.size());
     const uint16_t* shortRefs = gv.shortRefs.data();
-    const uint32_t shortCount = static_cast<uint32_t>(gv.shortRefs.size());
 
     Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
               _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f),
@@ -229,19 +227,19 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
         if (!octree::isInner(info)) {
             // The list's bounds are checked here rather than when the file is opened (see
             // childrenInRange).
-            if (info & octree::kShort) {
-                uint32_t count = info & octree::kShortMaxCount;
-                if (first <= shortCount && octree::shortBlocks(count) <= shortCount - first) {
+            if (leafInRange(gv, first, info)) {
+                if (info & octree::kShort) {
+                    uint32_t count = info & octree::kShortMaxCount;
                     tally.tests += count;
                     if (shortLeaf<AnyHit>(q, shortRefs + first, count, octree::shortBase(info), r,
                                           tMin, best) &&
                         AnyHit)
                         return true;
+                } else {
+                    tally.tests += info;
+                    if (leaf<AnyHit>(q, RefRange{refs, first, info}, r, tMin, best) && AnyHit)
+                        return true;
                 }
-            } else if (first <= refCount && info <= refCount - first) {
-                tally.tests += info;
-                if (leaf<AnyHit>(q, RefRange{refs, first, info}, r, tMin, best) && AnyHit)
-                    return true;
             }
         } else if (childrenInRange(cur.level, first, bitCount(info & 0xFFu), cellCount)) {
             // The children are read next; fetch their block while their intervals are worked
