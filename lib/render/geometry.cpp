@@ -388,7 +388,6 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
     struct Entry {
         float t0[3], t1[3];
         float entry;
-        float reach; // the least entry of this and every entry below it on the stack
         uint32_t cell;
         uint32_t level;
     };
@@ -398,7 +397,6 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
     Entry cur{{root.t0[0], root.t0[1], root.t0[2]},
               {root.t1[0], root.t1[1], root.t1[2]},
               root.entry,
-              0.0f,
               0,
               0};
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
@@ -460,20 +458,23 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
                 while (met) {
                     int k = highestBit(met);
                     met &= ~(1u << k);
-                    Entry e = childEntry(k);
-                    e.reach = top ? minps(e.entry, stack[top - 1].reach) : e.entry;
-                    stack[top++] = e;
+                    stack[top++] = childEntry(k);
                 }
                 cur = childEntry(nearest);
                 cur.entry = nearestEntry;
                 continue;
             }
         }
-        do {
-            // Every waiting cell starts beyond the nearest hit: none can hold a nearer one.
-            if (top == 0 || stack[top - 1].reach > best.t) return false;
-            cur = stack[--top];
-        } while (cur.entry > best.t);
+        // The nearest waiting cell that starts no later than the nearest hit; those that start
+        // beyond it cannot hold a nearer one.
+        while (true) {
+            if (top == 0) return false;
+            const Entry& e = stack[--top];
+            if (!(e.entry > best.t)) {
+                cur = e;
+                break;
+            }
+        }
     }
 }
 

@@ -128,7 +128,9 @@ bool triangles4(const GroupQuery& q, const uint32_t* refs, uint32_t lanes, const
 
 // A leaf four references at a time, straight from the reference array. The builder sorts
 // references, so spheres come first and the rest are triangles in runs of four; references
-// that are excluded or name no primitive (a corrupt file) drop out of their run's lanes.
+// that are excluded or name no primitive (a corrupt file) drop out of their run's lanes. A run
+// of one goes through the four-lane test too: a branch to the scalar test for it costs more in
+// mispredictions than the lanes it saves.
 template <bool AnyHit, class Range>
 bool leaf(const GroupQuery& q, Range range, const RayData& r, float tMin, Nearest& best) {
     uint32_t i = 0;
@@ -152,8 +154,7 @@ bool leaf(const GroupQuery& q, Range range, const RayData& r, float tMin, Neares
         uint32_t used = batch[__builtin_ctz(lanes)];
         for (uint32_t k = 0; k < 4; ++k)
             if (!(lanes & (1u << k))) batch[k] = used;
-        bool done = (lanes & (lanes - 1)) == 0 ? testTriangle<AnyHit>(q, used, r, tMin, best)
-                                               : triangles4<AnyHit>(q, batch, lanes, r, tMin, best);
+        bool done = triangles4<AnyHit>(q, batch, lanes, r, tMin, best);
         if (AnyHit && done) return true;
     }
     return false;
@@ -192,7 +193,6 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     struct alignas(16) Entry {
         __m128 t0, t1;
         float entry;
-        float reach; // the least entry of this and every entry below it on the stack
         uint32_t cell;
         uint32_t level;
     };
@@ -215,7 +215,6 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
               _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f),
               root.entry,
-              0.0f,
               0,
               0};
     // Every cell walked starts no later than the nearest hit so far: the root and a child met
@@ -321,11 +320,9 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                     met &= ~(1u << k);
                     __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[k]));
                     uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
-                    float reach = top ? minps(enterT[k], stack[top - 1].reach) : enterT[k];
                     stack[top++] = {blend(far, tm, t0),
                                     blend(far, t1, tm),
                                     enterT[k],
-                                    reach,
                                     first + childSlot(mask, child),
                                     cur.level + 1};
                 }
@@ -333,16 +330,20 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                 cur = {blend(nearestFar, tm, t0),
                        blend(nearestFar, t1, tm),
                        nearestEntry,
-                       0.0f,
                        first + childSlot(mask, child),
                        cur.level + 1};
                 continue;
             }
         }
-        do {
-            // Every waiting cell starts beyond the nearest hit: none can hold a nearer one.
-            if (top == 0 || stack[top - 1].reach > best.t) return false;
-            cur = stack[--top];
-        } while (cur.entry > best.t);
+        // The nearest waiting cell that starts no later than the nearest hit; those that start
+        // beyond it cannot hold a nearer one.
+        while (true) {
+            if (top == 0) return false;
+            const Entry& e = stack[--top];
+            if (!(e.entry > best.t)) {
+                cur = e;
+                break;
+            }
+        }
     }
 }
