@@ -6,8 +6,8 @@
 // and no FMA contracts them, so all kernels give the same hits bit for bit.
 
 // kAvx2 (set by geometry.cpp before including this file): the build for AVX2, which has
-// POPCNT, a one-instruction blend and eight-lane vectors. They change how the lanes are
-// arranged, never an operation a lane performs.
+// POPCNT and a one-instruction blend. They change how an operation is encoded, never an
+// operation a lane performs.
 
 // The set bits of an 8-bit mask: one POPCNT, or a table in the baseline build (x86-64 without
 // POPCNT). It is on the chain of loads from a cell to its child.
@@ -251,43 +251,23 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
             // Lane k: the child's entry, the latest of its three near-face crossings (and
             // tMin), and its exit, the earliest far-face crossing (and the nearest hit).
             // Operands keep the portable walk's order, so NaNs resolve the same way.
-            __m128 enterNear, enterFar;
-            uint32_t met;
-            if constexpr (kAvx2) {
-                const __m256 in = _mm256_set_m128(farIn, nearIn),
-                             out = _mm256_set_m128(farOut, nearOut);
-                const __m256i x = _mm256_setr_epi32(0, 4, 0, 4, 0, 4, 0, 4),
-                              y = _mm256_setr_epi32(1, 1, 5, 5, 1, 1, 5, 5),
-                              z = _mm256_setr_epi32(2, 2, 2, 2, 6, 6, 6, 6);
-                __m256 enter = _mm256_max_ps(_mm256_permutevar8x32_ps(in, x), _mm256_set1_ps(tMin));
-                enter = _mm256_max_ps(_mm256_permutevar8x32_ps(in, y), enter);
-                enter = _mm256_max_ps(_mm256_permutevar8x32_ps(in, z), enter);
-                __m256 leave =
-                    _mm256_min_ps(_mm256_permutevar8x32_ps(out, x), _mm256_set1_ps(best.t));
-                leave = _mm256_min_ps(_mm256_permutevar8x32_ps(out, y), leave);
-                leave = _mm256_min_ps(_mm256_permutevar8x32_ps(out, z), leave);
-                met = static_cast<uint32_t>(
-                    _mm256_movemask_ps(_mm256_cmp_ps(enter, leave, _CMP_LE_OS)));
-                enterNear = _mm256_castps256_ps128(enter);
-                enterFar = _mm256_extractf128_ps(enter, 1);
-            } else {
-                __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
-                __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
-                enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
-                __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
-                                          _mm_set1_ps(best.t));
-                leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
-                enterNear =
-                    _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                enterFar = _mm_max_ps(_mm_shuffle_ps(farIn, farIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
-                __m128 leaveNear =
-                    _mm_min_ps(_mm_shuffle_ps(nearOut, nearOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                __m128 leaveFar =
-                    _mm_min_ps(_mm_shuffle_ps(farOut, farOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
-                met =
-                    static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(enterNear, leaveNear)) |
-                                          (_mm_movemask_ps(_mm_cmple_ps(enterFar, leaveFar)) << 4));
-            }
+            __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
+            __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
+            enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
+            __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
+                                      _mm_set1_ps(best.t));
+            leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
+            __m128 enterNear =
+                _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
+            __m128 enterFar =
+                _mm_max_ps(_mm_shuffle_ps(farIn, farIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
+            __m128 leaveNear =
+                _mm_min_ps(_mm_shuffle_ps(nearOut, nearOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
+            __m128 leaveFar =
+                _mm_min_ps(_mm_shuffle_ps(farOut, farOut, _MM_SHUFFLE(2, 2, 2, 2)), leave);
+            uint32_t met =
+                static_cast<uint32_t>(_mm_movemask_ps(_mm_cmple_ps(enterNear, leaveNear)) |
+                                      (_mm_movemask_ps(_mm_cmple_ps(enterFar, leaveFar)) << 4));
             uint32_t mask = info & 0xFFu;
             met &= order[mask];
             // The child holding the point where the ray enters this cell: past the midplane
