@@ -232,6 +232,39 @@ class Bench {
         return 0;
     }
 
+    // The processor the figures come from: ratios against Embree move with it (Embree picks
+    // its widest kernels at run time, and the walk's instruction mix suits some cores better).
+    static std::string machine() {
+        std::ifstream f("/proc/cpuinfo");
+        std::string line, name = "unknown processor", family = "?", model = "?", flags;
+        unsigned cores = 0;
+        auto value = [](const std::string& l) {
+            size_t colon = l.find(':');
+            return colon == std::string::npos ? std::string()
+                                              : l.substr(l.find_first_not_of(" \t", colon + 1));
+        };
+        while (std::getline(f, line)) {
+            if (line.rfind("processor", 0) == 0) ++cores;
+            if (cores != 1) continue;
+            if (line.rfind("model name", 0) == 0)
+                name = value(line);
+            else if (line.rfind("cpu family", 0) == 0)
+                family = value(line);
+            else if (line.rfind("model\t", 0) == 0)
+                model = value(line);
+            else if (line.rfind("flags", 0) == 0)
+                flags = " " + value(line) + " ";
+        }
+        auto has = [&](const char* flag) {
+            return flags.find(" " + std::string(flag) + " ") != std::string::npos;
+        };
+        return name + " (family " + family + ", model " + model + "), " + std::to_string(cores) +
+               " cores, " +
+               (has("avx512f") ? "AVX-512"
+                : has("avx2")  ? "AVX2 without AVX-512"
+                               : "no AVX2");
+    }
+
   private:
     void benchScene(BenchScene& b) {
         std::cerr << "rsbench: " << b.name << "\n";
@@ -288,9 +321,8 @@ class Bench {
                     if (threads == 1 && round == 0) args.insert(args.end(), {"--hits", hits});
                     ChildResult r = run(args, dir_, dir_ + "/" + b.name + "." + tool + ".log");
                     if (!r.ok) std::cerr << "rsbench: " << tool << " failed:\n" << r.output << "\n";
-                    primaryByRound[tool].push_back(r.ok && r.values.count("primary")
-                                                       ? r.values.at("primary")
-                                                       : NAN);
+                    primaryByRound[tool].push_back(
+                        r.ok && r.values.count("primary") ? r.values.at("primary") : NAN);
                     if (round == 0 || !results[tool].ok) {
                         results[tool] = r;
                     } else if (r.ok) {
@@ -335,8 +367,7 @@ class Bench {
                     }
                     if (threads == 1) row.note = compareHits(b.name, tool);
                     std::string spread = roundRatios(primaryByRound[tool], primaryByRound["ours"]);
-                    if (!spread.empty())
-                        row.note += (row.note.empty() ? "" : "; ") + spread;
+                    if (!spread.empty()) row.note += (row.note.empty() ? "" : "; ") + spread;
                 }
                 rows_.push_back(row);
             }
@@ -500,6 +531,7 @@ class Bench {
     }
 
     void printTable() {
+        std::printf("\nmachine: %s\n", machine().c_str());
         std::printf("\n%-14s %9s %-12s %2s %8s %8s %9s %9s %8s %7s %7s %7s %8s  %s\n", "scene",
                     "triangles", "tool", "th", "build s", "load ms", "prim Mr/s", "shad Mr/s",
                     "peak MB", "B/tri", "prim x", "shad x", "wall s", "notes");
@@ -528,7 +560,8 @@ class Bench {
               << fmt(r.primaryMrays, 3) << ',' << fmt(r.shadowMrays, 3) << ',' << fmt(r.peakMB, 1)
               << ',' << fmt(r.bytesPerTriangle, 2) << ',' << fmt(r.primaryRatio, 3) << ','
               << fmt(r.shadowRatio, 3) << ',' << fmt(r.wallS, 3) << ",\"" << r.note << "\"\n";
-        std::cerr << "rsbench: wrote " << path << "\n";
+        std::ofstream(dir_ + "/machine.txt") << machine() << "\n";
+        std::cerr << "rsbench: wrote " << path << " and " << dir_ << "/machine.txt\n";
     }
 
     Options o_;
@@ -558,9 +591,8 @@ int main(int argc, char** argv) {
     }
     if (a.count("child")) return rs::bench::child(a);
     for (const auto& [key, value] : a) {
-        static const std::set<std::string> known = {"out",    "csv",    "sizes", "spd",
-                                                    "povray", "passes", "rounds", "width",
-                                                    "height", "only"};
+        static const std::set<std::string> known = {"out",    "csv",    "sizes", "spd",    "povray",
+                                                    "passes", "rounds", "width", "height", "only"};
         if (!known.count(key)) {
             std::cerr << "rsbench: unknown option --" << key << "\n";
             return 2;
