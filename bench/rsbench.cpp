@@ -14,6 +14,7 @@
 #include "tracing.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,10 +24,12 @@
 #include <glm/glm.hpp>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <spawn.h>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -573,20 +576,44 @@ class Bench {
 
 } // namespace rs::bench
 
+namespace {
+
+constexpr const char* kUsage =
+    "usage: rsbench [--out DIR] [--csv FILE] [--sizes N,N,...] [--spd 0|1] [--povray 0|1]\n"
+    "               [--passes N] [--rounds N] [--width W] [--height H] [--only NAME]\n"
+    "Every option takes a value; docs/performance.md says what each one does.\n";
+
+// The value of --key as a whole number above zero, or nothing after saying what is wrong.
+std::optional<uint32_t> positive(const std::string& key, const std::string& text) {
+    uint32_t value = 0;
+    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value == 0) {
+        std::cerr << "rsbench: --" << key << " takes a whole number above 0, not '" << text
+                  << "'\n";
+        return std::nullopt;
+    }
+    return value;
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::string_view(argv[i]) == "--help" || std::string_view(argv[i]) == "-h") {
+            std::cout << kUsage;
+            return 0;
+        }
     std::map<std::string, std::string> a;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string k = argv[i];
         if (k.rfind("--", 0) != 0) {
-            std::cerr << "usage: rsbench [--out DIR] [--csv FILE] [--sizes N,N,...] [--spd 0|1] "
-                         "[--povray 0|1] "
-                         "[--passes N] [--rounds N] [--width W] [--height H] [--only NAME]\n";
+            std::cerr << kUsage;
             return 2;
         }
         a[k.substr(2)] = argv[i + 1];
     }
     if (argc % 2 == 0) {
-        std::cerr << "rsbench: every option takes a value\n";
+        std::cerr << "rsbench: every option takes a value\n" << kUsage;
         return 2;
     }
     if (a.count("child")) return rs::bench::child(a);
@@ -594,7 +621,7 @@ int main(int argc, char** argv) {
         static const std::set<std::string> known = {"out",    "csv",    "sizes", "spd",    "povray",
                                                     "passes", "rounds", "width", "height", "only"};
         if (!known.count(key)) {
-            std::cerr << "rsbench: unknown option --" << key << "\n";
+            std::cerr << "rsbench: unknown option --" << key << "\n" << kUsage;
             return 2;
         }
     }
@@ -610,15 +637,32 @@ int main(int argc, char** argv) {
         o.sizes.clear();
         std::stringstream s(a["sizes"]);
         std::string item;
-        while (std::getline(s, item, ','))
-            if (!item.empty()) o.sizes.push_back(static_cast<uint32_t>(std::stoul(item)));
+        while (std::getline(s, item, ',')) {
+            if (item.empty()) continue;
+            std::optional<uint32_t> size = positive("sizes", item);
+            if (!size) return 2;
+            o.sizes.push_back(*size);
+        }
     }
-    if (a.count("spd")) o.spd = a["spd"] != "0";
-    if (a.count("povray")) o.povray = a["povray"] != "0";
-    if (a.count("passes")) o.passes = std::stoi(a["passes"]);
-    if (a.count("rounds")) o.rounds = std::max(1, std::stoi(a["rounds"]));
-    if (a.count("width")) o.width = static_cast<uint32_t>(std::stoul(a["width"]));
-    if (a.count("height")) o.height = static_cast<uint32_t>(std::stoul(a["height"]));
+    for (const char* flag : {"spd", "povray"})
+        if (a.count(flag) && a[flag] != "0" && a[flag] != "1") {
+            std::cerr << "rsbench: --" << flag << " takes 0 or 1, not '" << a[flag] << "'\n";
+            return 2;
+        }
+    if (a.count("spd")) o.spd = a["spd"] == "1";
+    if (a.count("povray")) o.povray = a["povray"] == "1";
+    for (auto [key, field] : {std::pair{"passes", &o.passes}, std::pair{"rounds", &o.rounds}})
+        if (a.count(key)) {
+            std::optional<uint32_t> v = positive(key, a[key]);
+            if (!v) return 2;
+            *field = static_cast<int>(*v);
+        }
+    for (auto [key, field] : {std::pair{"width", &o.width}, std::pair{"height", &o.height}})
+        if (a.count(key)) {
+            std::optional<uint32_t> v = positive(key, a[key]);
+            if (!v) return 2;
+            *field = *v;
+        }
     if (a.count("only")) o.only = a["only"];
     return rs::bench::Bench(o).runAll();
 }
