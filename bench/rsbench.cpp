@@ -583,13 +583,13 @@ constexpr const char* kUsage =
     "               [--passes N] [--rounds N] [--width W] [--height H] [--only NAME]\n"
     "Every option takes a value; docs/performance.md says what each one does.\n";
 
-// The value of --key as a whole number above zero, or nothing after saying what is wrong.
-std::optional<uint32_t> positive(const std::string& key, const std::string& text) {
+// The value of --key as a whole number from 1 to `most`, or nothing after saying what is wrong.
+std::optional<uint32_t> positive(const std::string& key, const std::string& text, uint32_t most) {
     uint32_t value = 0;
     auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || value == 0) {
-        std::cerr << "rsbench: --" << key << " takes a whole number above 0, not '" << text
-                  << "'\n";
+    if (error != std::errc() || end != text.data() + text.size() || value == 0 || value > most) {
+        std::cerr << "rsbench: --" << key << " takes a whole number from 1 to " << most << ", not '"
+                  << text << "'\n";
         return std::nullopt;
     }
     return value;
@@ -639,7 +639,7 @@ int main(int argc, char** argv) {
         std::string item;
         while (std::getline(s, item, ',')) {
             if (item.empty()) continue;
-            std::optional<uint32_t> size = positive("sizes", item);
+            std::optional<uint32_t> size = positive("sizes", item, 100'000'000);
             if (!size) return 2;
             o.sizes.push_back(*size);
         }
@@ -653,13 +653,13 @@ int main(int argc, char** argv) {
     if (a.count("povray")) o.povray = a["povray"] == "1";
     for (auto [key, field] : {std::pair{"passes", &o.passes}, std::pair{"rounds", &o.rounds}})
         if (a.count(key)) {
-            std::optional<uint32_t> v = positive(key, a[key]);
+            std::optional<uint32_t> v = positive(key, a[key], 1000);
             if (!v) return 2;
             *field = static_cast<int>(*v);
         }
     for (auto [key, field] : {std::pair{"width", &o.width}, std::pair{"height", &o.height}})
         if (a.count(key)) {
-            std::optional<uint32_t> v = positive(key, a[key]);
+            std::optional<uint32_t> v = positive(key, a[key], 16384);
             if (!v) return 2;
             *field = *v;
         }
