@@ -230,11 +230,13 @@ class Bench {
             if (!o_.only.empty() && s.name.find(o_.only) == std::string::npos) continue;
             benchScene(s);
         }
+        machine_ = machine();
         printTable();
         writeCsv();
         return 0;
     }
 
+  private:
     // The processor the figures come from: ratios against Embree move with it (Embree picks
     // its widest kernels at run time, and the walk's instruction mix suits some cores better).
     static std::string machine() {
@@ -268,7 +270,6 @@ class Bench {
                                : "no AVX2");
     }
 
-  private:
     void benchScene(BenchScene& b) {
         std::cerr << "rsbench: " << b.name << "\n";
         const scene::Group& g = b.program.scenes[0].group;
@@ -534,7 +535,7 @@ class Bench {
     }
 
     void printTable() {
-        std::printf("\nmachine: %s\n", machine().c_str());
+        std::printf("\nmachine: %s\n", machine_.c_str());
         std::printf("\n%-14s %9s %-12s %2s %8s %8s %9s %9s %8s %7s %7s %7s %8s  %s\n", "scene",
                     "triangles", "tool", "th", "build s", "load ms", "prim Mr/s", "shad Mr/s",
                     "peak MB", "B/tri", "prim x", "shad x", "wall s", "notes");
@@ -563,12 +564,13 @@ class Bench {
               << fmt(r.primaryMrays, 3) << ',' << fmt(r.shadowMrays, 3) << ',' << fmt(r.peakMB, 1)
               << ',' << fmt(r.bytesPerTriangle, 2) << ',' << fmt(r.primaryRatio, 3) << ','
               << fmt(r.shadowRatio, 3) << ',' << fmt(r.wallS, 3) << ",\"" << r.note << "\"\n";
-        std::ofstream(dir_ + "/machine.txt") << machine() << "\n";
+        std::ofstream(dir_ + "/machine.txt") << machine_ << "\n";
         std::cerr << "rsbench: wrote " << path << " and " << dir_ << "/machine.txt\n";
     }
 
     Options o_;
     std::string dir_;
+    std::string machine_; // machine(), read once
     std::vector<Row> rows_;
 };
 
