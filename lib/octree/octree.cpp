@@ -314,6 +314,7 @@ Octree build(const Input& input, const Options& options) {
         bounds.lo = glm::min(bounds.lo, b.lo);
         bounds.hi = glm::max(bounds.hi, b.hi);
     }
+    tree.content = bounds;
     // RayStorm widens an extent thinner than 1e-3 by 1e-3 on each side.
     for (int a = 0; a < 3; ++a) {
         if (bounds.hi[a] - bounds.lo[a] < 1e-3f) {

@@ -103,6 +103,21 @@ inline Box childBox(const Box& cell, uint32_t child) {
     return b;
 }
 
+inline float surfaceArea(const Box& b) {
+    glm::vec3 e = b.hi - b.lo;
+    return 2.0f * (e.x * e.y + e.y * e.z + e.z * e.x);
+}
+
+// The walk clips rays to a group's content box where the box has less than this fraction of
+// the root cube's surface area. A ray that enters the cube misses the box with a probability
+// of about one minus their ratio; where that is small, testing the box costs more than the
+// cells it saves (docs/performance.md).
+inline constexpr float kClipAreaRatio = 0.9f;
+
+inline bool clipsToContent(const Box& cube, const Box& content) {
+    return surfaceArea(content) < kClipAreaRatio * surfaceArea(cube);
+}
+
 struct Sphere {
     glm::vec3 center{0.0f};
     float radius = 1.0f;
@@ -139,7 +154,8 @@ struct Octree {
     uint32_t maxDepth = 0;
     uint32_t depth = 0; // reached
     bool depthChosen = false;
-    Box bounds; // a cube holding every primitive with a margin
+    Box bounds;  // a cube holding every primitive with a margin
+    Box content; // the smallest box holding every primitive (no margin, not widened)
     std::vector<Cell> cells;
     std::vector<uint32_t> refs;
     std::vector<uint16_t> shortRefs; // short leaves' lists, then kShortPadding zeros (shortenLists)

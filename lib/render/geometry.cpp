@@ -336,9 +336,12 @@ struct Tally {
 };
 
 // The ray's interval in a group's root cube, per axis in front-to-back order: t0 where it crosses
-// the near face, t1 the far face, and the widening that keeps the walk conservative.
+// the near face, t1 the far face, and the widening that keeps the walk conservative. A cell is
+// met only within [lower, exit]: from tMin, or where the ray enters the group's content box if
+// that is later, to where it leaves the cube or the content box.
 struct RootInterval {
     float t0[3], t1[3], widen[3];
+    float lower;
     float entry, exit;
 };
 
@@ -352,11 +355,29 @@ inline bool rootInterval(const GroupView& gv, const RayData& r, float tMin, floa
         root.t1[a] = (farPlane - r.origin[a]) * r.inv[a];
         root.widen[a] = std::max(std::fabs(root.t0[a]), std::fabs(root.t1[a])) * kWiden;
     }
+    // The content box's crossings, widened as the cells' are: every primitive lies in the box,
+    // so no hit is found outside it.
+    float lower = tMin, upper = tMax;
+    if (gv.clip)
+        for (int a = 0; a < 3; ++a) {
+            bool negative = (r.signMask >> a) & 1u;
+            float nearPlane = negative ? gv.contentHi[a] : gv.contentLo[a];
+            float farPlane = negative ? gv.contentLo[a] : gv.contentHi[a];
+            lower = maxps((nearPlane - r.origin[a]) * r.inv[a] - root.widen[a], lower);
+            upper = minps((farPlane - r.origin[a]) * r.inv[a] + root.widen[a], upper);
+        }
+    root.lower = lower;
     root.entry = maxps(root.t0[2] - root.widen[2],
-                       maxps(root.t0[1] - root.widen[1], maxps(root.t0[0] - root.widen[0], tMin)));
+                       maxps(root.t0[1] - root.widen[1], maxps(root.t0[0] - root.widen[0], lower)));
     root.exit = minps(root.t1[2] + root.widen[2],
-                      minps(root.t1[1] + root.widen[1], minps(root.t1[0] + root.widen[0], tMax)));
+                      minps(root.t1[1] + root.widen[1], minps(root.t1[0] + root.widen[0], upper)));
     return root.entry <= root.exit;
+}
+
+// Where a child the walk meets must start by: the nearest hit so far, or the root's exit if
+// that is earlier.
+inline float cellLimit(float bestT, const RootInterval& root) {
+    return std::min(bestT, root.exit);
 }
 
 #ifdef RS_GEOMETRY_SSE2
@@ -400,8 +421,9 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
               0,
               0};
     const uint32_t cellCount = static_cast<uint32_t>(gv.cells.size());
-    // Every cell walked starts no later than the nearest hit so far: the root and a child met
-    // by the ray before it, or one taken from the stack after the same test.
+    // Every cell walked starts no later than the limit: the root and a child met by the ray
+    // before it, or one taken from the stack after the same test. Only leaves change it.
+    float limit = cellLimit(best.t, root);
     while (true) {
         ++tally.visits;
         const fb::OctreeCell& cell = gv.cells[cur.cell];
@@ -413,6 +435,7 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
                     return leafScalar<AnyHit>(q, range, r, tMin, best);
                 });
                 if (AnyHit && done) return true;
+                limit = cellLimit(best.t, root);
             }
         } else if (childrenInRange(cur.level, first, octree::kBitCount[info & 0xFFu], cellCount)) {
             float tm[3], in[2][3], out[2][3];
@@ -428,8 +451,8 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
             float enterT[8];
             for (uint32_t k = 0; k < 8; ++k) {
                 uint32_t fx = k & 1u, fy = (k >> 1) & 1u, fz = (k >> 2) & 1u;
-                float enter = maxps(in[fz][2], maxps(in[fy][1], maxps(in[fx][0], tMin)));
-                float leave = minps(out[fz][2], minps(out[fy][1], minps(out[fx][0], best.t)));
+                float enter = maxps(in[fz][2], maxps(in[fy][1], maxps(in[fx][0], root.lower)));
+                float leave = minps(out[fz][2], minps(out[fy][1], minps(out[fx][0], limit)));
                 enterT[k] = enter;
                 if (enter <= leave) met |= 1u << k;
             }
@@ -465,12 +488,12 @@ bool walkScalar(const GroupQuery& q, const RayData& r, float tMin, Nearest& best
                 continue;
             }
         }
-        // The nearest waiting cell that starts no later than the nearest hit; those that start
-        // beyond it cannot hold a nearer one.
+        // The nearest waiting cell that starts no later than the limit; those that start
+        // beyond the nearest hit cannot hold a nearer one.
         while (true) {
             if (top == 0) return false;
             const Entry& e = stack[--top];
-            if (!(e.entry > best.t)) {
+            if (!(e.entry > limit)) {
                 cur = e;
                 break;
             }
@@ -521,6 +544,12 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
             v.boundsLo = toGlm(*o.bounds_min());
             v.boundsHi = toGlm(*o.bounds_max());
             v.cells = spanOf(o.cells());
+            if (o.content_min() && o.content_max()) {
+                v.contentLo = toGlm(*o.content_min());
+                v.contentHi = toGlm(*o.content_max());
+                v.clip =
+                    octree::clipsToContent({v.boundsLo, v.boundsHi}, {v.contentLo, v.contentHi});
+            }
             if (o.refs() && o.refs()->size() > 0) v.refs = {o.refs()->data(), o.refs()->size()};
             if (o.short_refs() && o.short_refs()->size() > 0)
                 v.shortRefs = {o.short_refs()->data(), o.short_refs()->size()};

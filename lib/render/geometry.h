@@ -94,6 +94,9 @@ struct GroupView {
     std::span<const fb::Triangle> triangles;
     bool octreeBuilt = false;
     glm::vec3 boundsLo{0.0f}, boundsHi{0.0f};
+    // Whether the walk clips rays to the content box (SceneGeometry decides from its area).
+    bool clip = false;
+    glm::vec3 contentLo{0.0f}, contentHi{0.0f};
     std::span<const fb::OctreeCell> cells;
     std::span<const uint32_t> refs;
     std::span<const uint16_t> shortRefs;

@@ -200,7 +200,7 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     int top = 0;
     const __m128 half = _mm_set1_ps(0.5f);
     const __m128 widen = _mm_setr_ps(root.widen[0], root.widen[1], root.widen[2], 0.0f);
-    const __m128 tMin4 = _mm_set1_ps(tMin);
+    const __m128 lower4 = _mm_set1_ps(root.lower);
     // Lane masks of the far half along each axis, per front-to-back child number k.
     static constexpr uint32_t kAll = 0xFFFFFFFFu;
     alignas(16) static constexpr uint32_t kFar[8][4] = {
@@ -217,8 +217,9 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
               root.entry,
               0,
               0};
-    // Every cell walked starts no later than the nearest hit so far: the root and a child met
-    // by the ray before it, or one taken from the stack after the same test.
+    // Every cell walked starts no later than the limit: the root and a child met by the ray
+    // before it, or one taken from the stack after the same test. Only leaves change it.
+    float limit = cellLimit(best.t, root);
     while (true) {
         ++tally.visits;
         const fb::OctreeCell& cell = cells[cur.cell];
@@ -239,6 +240,7 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                     if (leaf<AnyHit>(q, RefRange{refs, first, info}, r, tMin, best) && AnyHit)
                         return true;
                 }
+                limit = cellLimit(best.t, root);
             }
         } else if (childrenInRange(cur.level, first, bitCount(info & 0xFFu), cellCount)) {
             // The children are read next; fetch their block while their intervals are worked
@@ -249,13 +251,13 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
             __m128 nearIn = _mm_sub_ps(t0, widen), farIn = _mm_sub_ps(tm, widen);
             __m128 nearOut = _mm_add_ps(tm, widen), farOut = _mm_add_ps(t1, widen);
             // Lane k: the child's entry, the latest of its three near-face crossings (and
-            // tMin), and its exit, the earliest far-face crossing (and the nearest hit).
+            // root.lower), and its exit, the earliest far-face crossing (and the limit).
             // Operands keep the portable walk's order, so NaNs resolve the same way.
             __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
-            __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), tMin4);
+            __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), lower4);
             enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
             __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
-                                      _mm_set1_ps(best.t));
+                                      _mm_set1_ps(limit));
             leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
             __m128 enterNear =
                 _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
@@ -315,12 +317,12 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                 continue;
             }
         }
-        // The nearest waiting cell that starts no later than the nearest hit; those that start
-        // beyond it cannot hold a nearer one.
+        // The nearest waiting cell that starts no later than the limit; those that start
+        // beyond the nearest hit cannot hold a nearer one.
         while (true) {
             if (top == 0) return false;
             const Entry& e = stack[--top];
-            if (!(e.entry > best.t)) {
+            if (!(e.entry > limit)) {
                 cur = e;
                 break;
             }

@@ -39,6 +39,10 @@ size_t firstNotFinite(const flatbuffers::Vector<const fb::Vec3*>* v) {
     return v->size();
 }
 
+float component(const fb::Vec3& v, int axis) {
+    return axis == 0 ? v.x() : axis == 1 ? v.y() : v.z();
+}
+
 // Cell bounds beyond this could overflow lo + hi when cells are split.
 constexpr float kMaxCoordinate = 1e30f;
 
@@ -47,11 +51,21 @@ void checkOctree(Checker& check, const fb::Octree& o, const std::string& where) 
     const fb::Vec3 *lo = o.bounds_min(), *hi = o.bounds_max();
     bool boundsOk = finite(lo) && finite(hi);
     for (int a = 0; boundsOk && a < 3; ++a) {
-        float l = a == 0 ? lo->x() : a == 1 ? lo->y() : lo->z();
-        float h = a == 0 ? hi->x() : a == 1 ? hi->y() : hi->z();
+        float l = component(*lo, a), h = component(*hi, a);
         boundsOk = l <= h && std::abs(l) <= kMaxCoordinate && std::abs(h) <= kMaxCoordinate;
     }
     check(boundsOk, where + " octree bounds are not finite, inverted or too large");
+    // The content box, where stored, lies inside the root cube; the walk clips rays to it.
+    const fb::Vec3 *contentLo = o.content_min(), *contentHi = o.content_max();
+    if (boundsOk && (contentLo || contentHi)) {
+        bool contentOk = finite(contentLo) && finite(contentHi);
+        for (int a = 0; contentOk && a < 3; ++a)
+            contentOk = component(*lo, a) <= component(*contentLo, a) &&
+                        component(*contentLo, a) <= component(*contentHi, a) &&
+                        component(*contentHi, a) <= component(*hi, a);
+        check(contentOk, where + " octree content box is not finite, inverted or outside the "
+                                 "octree bounds");
+    }
     // Cells and references are not read here: the walk checks every child block, depth,
     // reference range and reference as it meets them (render/geometry.cpp, childrenInRange),
     // so a corrupt octree cannot make it read out of bounds, loop or overflow its stack, and

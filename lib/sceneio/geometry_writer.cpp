@@ -115,11 +115,13 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
     cells.reserve(tree.cells.size());
     for (const octree::Cell& c : tree.cells) cells.emplace_back(c.first, c.info);
     fb::Vec3 lo = toFb(tree.bounds.lo), hi = toFb(tree.bounds.hi);
+    fb::Vec3 contentLo = toFb(tree.content.lo), contentHi = toFb(tree.content.hi);
     auto refs = fbb.CreateVector(tree.refs);
     auto shortRefs = fbb.CreateVector(tree.shortRefs);
     auto cellVector = fbb.CreateVectorOfStructs(cells);
-    auto octreeTable = fb::CreateOctree(fbb, tree.built, tree.maxDepth, tree.depth, &lo, &hi, refs,
-                                        cellVector, tree.depthChosen, shortRefs);
+    auto octreeTable = fb::CreateOctree(
+        fbb, tree.built, tree.maxDepth, tree.depth, &lo, &hi, refs, cellVector, tree.depthChosen,
+        shortRefs, tree.built ? &contentLo : nullptr, tree.built ? &contentHi : nullptr);
     return fb::CreateGroup(fbb, fbb.CreateVectorOfStructs(spheres),
                            fbb.CreateVectorOfStructs(vertices), fbb.CreateVectorOfStructs(normals),
                            fbb.CreateVectorOfStructs(triangles), octreeTable, g.actor ? static_cast<int32_t>(*g.actor) : -1);

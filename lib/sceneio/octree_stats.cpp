@@ -66,6 +66,18 @@ std::vector<OctreeStats> octreeStats(const fb::SceneFile& file) {
                               (s.vertices + sizeOf(g.normals())) * sizeof(fb::Vec3) +
                               s.triangles * sizeof(fb::Triangle);
             if (s.triangles) s.bytesPerTriangle = double(s.geometryBytes) / double(s.triangles);
+            if (o.content_min() && o.content_max()) {
+                auto box = [](const fb::Vec3& lo, const fb::Vec3& hi) {
+                    return octree::Box{{lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}};
+                };
+                octree::Box cube = box(*o.bounds_min(), *o.bounds_max());
+                octree::Box content = box(*o.content_min(), *o.content_max());
+                s.content = true;
+                if (octree::surfaceArea(cube) > 0.0f)
+                    s.contentArea =
+                        double(octree::surfaceArea(content)) / double(octree::surfaceArea(cube));
+                s.clipped = octree::clipsToContent(cube, content);
+            }
             all.push_back(s);
         }
     }
@@ -87,6 +99,12 @@ void printOctreeStats(const fb::SceneFile& file, std::ostream& out) {
         out << "  references: " << s.refs << " (" << fixed(s.refsPerPrimitive) << " per primitive, "
             << fixed(s.refsPerLeaf) << " per leaf, at most " << s.largestLeaf << "; "
             << s.storedRefs << " stored, " << s.shortRefs << " of them in 16 bits)\n";
+        if (s.content)
+            out << "  content box: " << fixed(100.0 * s.contentArea) << " % of the cube's area ("
+                << (s.clipped ? "rays are clipped to it" : "too close to the cube to clip rays")
+                << ")\n";
+        else
+            out << "  content box: none (an older file: rays walk the whole cube)\n";
         out << "  bytes: " << s.geometryBytes;
         if (s.triangles)
             out << " (" << fixed(s.bytesPerTriangle) << " per triangle, octree "

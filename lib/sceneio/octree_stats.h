@@ -26,6 +26,9 @@ struct OctreeStats {
     uint64_t geometryBytes = 0; // spheres, vertices, normals, triangles, cells and references
     uint64_t octreeBytes = 0;   // cells and references
     double bytesPerTriangle = 0.0;
+    bool content = false;     // the file stores a content box
+    double contentArea = 0.0; // its surface area over the root cube's
+    bool clipped = false;     // rsrun clips rays to it (octree::clipsToContent)
 };
 
 // One entry per group of every scene. `file` must have passed validation.

@@ -4,11 +4,12 @@
 #include "octree_scenes.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <functional>
-#include <map>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <map>
 #include <random>
 
 namespace rs {
@@ -61,6 +62,28 @@ void walk(const octree::Octree& t,
         if (mask & (1u << child))
             walk(t, f, c.first + octree::childSlot(mask, child), octree::childBox(box, child),
                  depth + 1);
+}
+
+// The content box is the union of the primitives' boxes, exactly, and lies in the root cube.
+TEST(OctreeBuild, TheContentBoxIsTheUnionOfThePrimitives) {
+    std::mt19937 rng(21);
+    scene::Group g = test::randomSoup(rng, 200, 20);
+    for (glm::vec3& v : g.vertices) v = v * glm::vec3(3.0f, 0.5f, 1.0f) + glm::vec3(10, 0, -4);
+    for (scene::Sphere& s : g.spheres)
+        s.center = s.center * glm::vec3(3.0f, 0.5f, 1.0f) + glm::vec3(10, 0, -4);
+    Soup soup = fromGroup(g);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& v : soup.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    for (const octree::Sphere& s : soup.spheres)
+        lo = glm::min(lo, s.center - s.radius), hi = glm::max(hi, s.center + s.radius);
+    octree::Octree t = octree::build(soup.input(), octree::Options{});
+    ASSERT_TRUE(t.built);
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(t.content.lo[a], lo[a]) << "axis " << a;
+        EXPECT_EQ(t.content.hi[a], hi[a]) << "axis " << a;
+        EXPECT_LT(t.bounds.lo[a], t.content.lo[a]);
+        EXPECT_GT(t.bounds.hi[a], t.content.hi[a]);
+    }
 }
 
 TEST(OctreeBuild, MinObjectsDecidesWhetherThereIsAnOctree) {

@@ -8,6 +8,8 @@
 #include "sceneio/octree_stats.h"
 #include "test_support.h"
 
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
@@ -18,9 +20,11 @@ namespace rs {
 namespace {
 
 // A scene file with one triangle and one sphere and the octree given as raw cells.
+// The content box is stored when `content` is given.
 std::vector<uint8_t> rawFile(const std::vector<fb::OctreeCell>& cells,
                              const std::vector<uint32_t>& refs,
-                             const std::vector<uint16_t>& shortRefs = {}) {
+                             const std::vector<uint16_t>& shortRefs = {},
+                             const std::array<fb::Vec3, 2>* content = nullptr) {
     flatbuffers::FlatBufferBuilder fbb;
     fb::Vec3 one(1, 1, 1), zero(0, 0, 0);
     std::vector<flatbuffers::Offset<fb::Surface>> surfaces = {
@@ -31,7 +35,8 @@ std::vector<uint8_t> rawFile(const std::vector<fb::OctreeCell>& cells,
     fb::Vec3 lo(-0.5f, -0.5f, -0.5f), hi(1.5f, 1.5f, 1.5f);
     auto octree = fb::CreateOctree(fbb, true, octree::kMaxDepth, octree::kMaxDepth, &lo, &hi,
                                    fbb.CreateVector(refs), fbb.CreateVectorOfStructs(cells), true,
-                                   fbb.CreateVector(shortRefs));
+                                   fbb.CreateVector(shortRefs), content ? &(*content)[0] : nullptr,
+                                   content ? &(*content)[1] : nullptr);
     std::vector<flatbuffers::Offset<fb::Group>> groups = {fb::CreateGroup(
         fbb, fbb.CreateVectorOfStructs(spheres), fbb.CreateVectorOfStructs(vertices), 0,
         fbb.CreateVectorOfStructs(triangles), octree)};
@@ -146,6 +151,34 @@ TEST(OctreeFile, CorruptTreesAreTracedSafely) {
     EXPECT_NE(noRoot.error().message.find("no root"), std::string::npos);
 }
 
+// The content box must be finite, ordered and inside the root cube; a file without one (as
+// written before it existed) traces the whole cube, and one with it the same hits.
+TEST(OctreeFile, TheContentBoxIsCheckedWhenTheFileOpens) {
+    const float nan = std::nanf("");
+    using Box = std::array<fb::Vec3, 2>;
+    const Box good = {fb::Vec3(0, 0, 0), fb::Vec3(1, 1, 1)};
+    for (const Box& bad : {Box{fb::Vec3(0, 0, 0), fb::Vec3(1, nan, 1)},
+                           Box{fb::Vec3(0, 1, 0), fb::Vec3(1, 0.5f, 1)},    // inverted
+                           Box{fb::Vec3(0, 0, -0.6f), fb::Vec3(1, 1, 1)},   // below the cube
+                           Box{fb::Vec3(0, 0, 0), fb::Vec3(1, 1.6f, 1)}}) { // above it
+        auto file = sceneio::SceneFile::fromBuffer(
+            rawFile({fb::OctreeCell(0, 2)}, {0, 1}, {}, &bad), "raw.rsb");
+        ASSERT_FALSE(file);
+        EXPECT_NE(file.error().message.find("content box"), std::string::npos)
+            << file.error().message;
+    }
+    // The box holds both primitives exactly and a quarter of the cube's area, so rays are
+    // clipped to it.
+    auto without =
+        sceneio::SceneFile::fromBuffer(rawFile({fb::OctreeCell(0, 2)}, {0, 1}), "raw.rsb");
+    auto with = sceneio::SceneFile::fromBuffer(rawFile({fb::OctreeCell(0, 2)}, {0, 1}, {}, &good),
+                                               "raw.rsb");
+    ASSERT_TRUE(without && with);
+    size_t hits = traceSome(*without, 2000);
+    EXPECT_GT(hits, 0u);
+    EXPECT_EQ(traceSome(*with, 2000), hits);
+}
+
 // Every byte of the cells and references of a compiled mesh flipped in turn: refused, or
 // traced safely. A closed mesh keeps 32-bit lists; a soup of big crossing triangles needs too
 // many references for the budget and gets 16-bit lists (sceneio's writer).
@@ -216,6 +249,23 @@ TEST(OctreeFile, StatisticsDescribeTheTree) {
               std::string::npos)
         << text.str();
     EXPECT_NE(text.str().find("per triangle"), std::string::npos);
+    // A sphere's box is nearly its cube: rays are not clipped to it.
+    EXPECT_TRUE(s.content);
+    EXPECT_GT(s.contentArea, 0.9);
+    EXPECT_LT(s.contentArea, 1.0);
+    EXPECT_FALSE(s.clipped);
+    EXPECT_NE(text.str().find("content box: "), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("too close to the cube to clip rays"), std::string::npos);
+    // A flat one is clipped.
+    scene::Group flat = test::tessellatedSphere(16, 32, glm::vec3(0), 1.0f);
+    for (glm::vec3& v : flat.vertices) v.y *= 0.1f;
+    sceneio::SceneFile disc = test::compileGroup(flat);
+    const sceneio::OctreeStats flatStats = sceneio::octreeStats(disc.root()).at(0);
+    EXPECT_TRUE(flatStats.clipped);
+    EXPECT_NEAR(flatStats.contentArea, (1.0 + 0.1 + 0.1) / 3.0, 0.01);
+    std::ostringstream flatText;
+    sceneio::printOctreeStats(disc.root(), flatText);
+    EXPECT_NE(flatText.str().find("rays are clipped to it"), std::string::npos) << flatText.str();
 }
 
 // A group whose geometry would take more than 48 bytes per primitive with 32-bit lists gets

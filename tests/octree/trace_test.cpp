@@ -515,6 +515,49 @@ TEST(OctreeTrace, SixteenAndThirtyTwoBitListsInOneGroupMatchBruteForce) {
     EXPECT_GT(hits, 10'000u / kScale / 4) << "of the rays hit something";
 }
 
+// A flat group: its content box has about half the root cube's area, so the walk clips rays
+// to it. Rays that enter the cube but miss the box visit no cell; rays through the box, from
+// inside and outside it, along it and grazing its faces, find brute force's hits with every
+// kernel.
+TEST(OctreeTrace, RaysClippedToTheContentBoxMatchBruteForce) {
+    std::mt19937 rng(8);
+    scene::Group flat = test::randomSoup(rng, 400, 40);
+    for (glm::vec3& v : flat.vertices) v.y *= 0.15f;
+    for (scene::Sphere& s : flat.spheres) s.center.y *= 0.15f;
+    auto file = test::compileGroup(flat);
+    const fb::Octree& tree = *test::sceneOf(file).groups()->Get(0)->octree();
+    ASSERT_TRUE(tree.built());
+    ASSERT_TRUE(tree.content_min() && tree.content_max());
+    const float top = tree.content_max()->y(), bottom = tree.content_min()->y();
+    ASSERT_LT(top, tree.bounds_max()->y() - 0.5f) << "the cube reaches well above the content";
+    Geometries g(test::sceneOf(file));
+    // Above the content box, inside the cube, level and slanting away: no cell is visited.
+    for (const SceneGeometry* geometry : {&g.octreeFast, &g.octreeSse2, &g.octreeScalar}) {
+        for (glm::vec3 d : {glm::vec3(1, 0, 0), glm::normalize(glm::vec3(1, 0.2f, -1))}) {
+            Hit h;
+            TraceCounters c;
+            EXPECT_FALSE(
+                geometry->intersect({glm::vec3(-1.5f, top + 0.3f, 0.1f), d}, 0.0f, kInf, {}, h, c));
+            EXPECT_EQ(c.nodeVisits, 0u) << "a ray that misses the content box walks no cell";
+        }
+    }
+    uint64_t hits = 0;
+    expectSameHits(
+        {&g.bruteScalar, &g.octreeFast, &g.octreeSse2, &g.octreeScalar}, 200'000 / kScale,
+        [&](size_t i, std::mt19937& r) {
+            glm::vec3 o = test::randomInBox(r, glm::vec3(-2.5f), glm::vec3(2.5f));
+            if (i % 4 == 1) o.y = i % 8 == 1 ? top : bottom; // in a face of the box
+            glm::vec3 target =
+                test::randomInBox(r, glm::vec3(-1.2f, bottom, -1.2f), glm::vec3(1.2f, top, 1.2f));
+            if (i % 4 == 2) target.y = o.y = top; // along the top face
+            glm::vec3 d = target - o;
+            float l = glm::length(d);
+            return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
+        },
+        &hits);
+    EXPECT_GT(hits, 200'000u / kScale / 4) << "of the rays hit something";
+}
+
 // DEPTH 0 (one leaf) and MINOBJECTS (no octree at all) still trace the same hits.
 TEST(OctreeTrace, UnbuiltOctreeTracesEveryPrimitive) {
     std::mt19937 rng(7);
