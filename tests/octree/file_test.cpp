@@ -305,11 +305,6 @@ std::string triangles(int n) {
     return s;
 }
 
-// Whether the scene model says that the script gave DEPTH (issue 8 asks for the field).
-template <class S> constexpr bool kModelKnowsDepth = requires(const S& s) {
-    s.octreeDepthGiven;
-};
-
 TEST(OctreeFile, MinObjectsAndDepthComeFromTheScript) {
     std::string head = "NEWSURFACE s\n" + triangles(60);
     std::string errors;
@@ -320,19 +315,14 @@ TEST(OctreeFile, MinObjectsAndDepthComeFromTheScript) {
     auto few = test::compile(head + "STARTRENDER MINOBJECTS 60\n", &errors);
     ASSERT_TRUE(few) << errors;
     EXPECT_FALSE(test::sceneOf(*few).groups()->Get(0)->octree()->built());
-    if constexpr (!kModelKnowsDepth<scene::Scene>) {
-        GTEST_SKIP() << "scene::Scene has no octreeDepthGiven yet: DEPTH cannot be told from its "
-                        "default, and every scene gets the depth the compiler chooses";
-    } else {
-        EXPECT_TRUE(c.depth_chosen());
-        EXPECT_EQ(c.max_depth(), octree::kMaxDepth);
-        auto capped = test::compile(head + "STARTRENDER DEPTH 1\n", &errors);
-        ASSERT_TRUE(capped) << errors;
-        const fb::Octree& d = *test::sceneOf(*capped).groups()->Get(0)->octree();
-        EXPECT_FALSE(d.depth_chosen());
-        EXPECT_EQ(d.max_depth(), 1u);
-        EXPECT_LE(d.depth(), 1u);
-    }
+    EXPECT_TRUE(c.depth_chosen());
+    EXPECT_EQ(c.max_depth(), octree::kMaxDepth);
+    auto capped = test::compile(head + "STARTRENDER DEPTH 1\n", &errors);
+    ASSERT_TRUE(capped) << errors;
+    const fb::Octree& d = *test::sceneOf(*capped).groups()->Get(0)->octree();
+    EXPECT_FALSE(d.depth_chosen());
+    EXPECT_EQ(d.max_depth(), 1u);
+    EXPECT_LE(d.depth(), 1u);
 }
 
 // Importers such as NFF's give every polygon its own corners; the file stores each place once,
