@@ -12,11 +12,11 @@ namespace rs::bench {
 double now();
 
 struct ChildResult {
-    bool ok = false;                       // exited with status 0
-    std::map<std::string, double> values;  // "key value" lines of its output
-    double wall = 0.0;                     // seconds
-    double peakMB = 0.0;                   // peak resident memory of the child itself
-    std::string output;                    // stdout and stderr
+    bool ok = false;                      // exited with status 0
+    std::map<std::string, double> values; // "key value" lines of its output
+    double wall = 0.0;                    // seconds
+    double peakMB = 0.0;                  // peak resident memory of the child itself
+    std::string output;                   // stdout and stderr
 };
 
 // Runs args[0] with the other arguments in `dir`, its stdout and stderr to `log`.

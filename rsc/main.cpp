@@ -1,12 +1,11 @@
 // rsc: compiles a RayStorm scene script into a scene file.
-#include <iostream>
-
-#include <CLI/CLI.hpp>
-
 #include "base/diagnostics.h"
 #include "base/files.h"
 #include "compiler/compiler.h"
 #include "script/command.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
 
 namespace {
 
@@ -26,12 +25,19 @@ int main(int argc, char** argv) {
     std::string input, output, dialect = "auto", depfile;
     bool commands = false, quiet = false;
     app.add_option("script", input, "The scene script to compile")->required();
-    app.add_option("-o,--output", output, "The scene file to write (default: the script's name with .rsb, in the current directory)");
-    app.add_option("--dialect", dialect, "How to read the script: auto (REXX if it starts with /*), rexx, plain")
+    app.add_option(
+        "-o,--output", output,
+        "The scene file to write (default: the script's name with .rsb, in the current directory)");
+    app.add_option("--dialect", dialect,
+                   "How to read the script: auto (REXX if it starts with /*), rexx, plain")
         ->check(CLI::IsMember({"auto", "rexx", "plain"}));
-    app.add_flag("--commands", commands, "Print the command stream the script sends, one command per line, and write no scene file");
+    app.add_flag(
+        "--commands", commands,
+        "Print the command stream the script sends, one command per line, and write no scene file");
     app.add_flag("-q,--quiet", quiet, "Print errors only (no warnings or notes)");
-    app.add_option("--depfile", depfile, "Also write a make rule listing every file the compile read (the script, includes, objects, pictures), like gcc -MD");
+    app.add_option("--depfile", depfile,
+                   "Also write a make rule listing every file the compile read (the script, "
+                   "includes, objects, pictures), like gcc -MD");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -40,7 +46,9 @@ int main(int argc, char** argv) {
     }
 
     rs::CompileOptions options;
-    options.dialect = dialect == "rexx" ? rs::Dialect::Rexx : dialect == "plain" ? rs::Dialect::Plain : rs::Dialect::Auto;
+    options.dialect = dialect == "rexx"    ? rs::Dialect::Rexx
+                      : dialect == "plain" ? rs::Dialect::Plain
+                                           : rs::Dialect::Auto;
     rs::DiagnosticEngine diags(&std::cerr);
     diags.setQuiet(quiet);
     rs::SourceManager sources;
@@ -59,19 +67,22 @@ int main(int argc, char** argv) {
 
     auto program = rs::compileFile(sources, input, diags, options);
     if (!program) {
-        std::cerr << "rsc: " << diags.errorCount() << (diags.errorCount() == 1 ? " error" : " errors")
+        std::cerr << "rsc: " << diags.errorCount()
+                  << (diags.errorCount() == 1 ? " error" : " errors")
                   << "; no scene file written\n";
         return 1;
     }
     if (output.empty()) output = defaultOutput(input);
     std::vector<uint8_t> bytes = rs::serialize(*program);
-    auto written = rs::writeFileAtomically(output, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+    auto written = rs::writeFileAtomically(
+        output, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
     if (!written) {
         std::cerr << "rsc: error: " << written.error().message << '\n';
         return 1;
     }
     if (!depfile.empty()) {
-        auto deps = rs::writeFileAtomically(depfile, rs::makeDependencies(output, input, program->dependencies));
+        auto deps = rs::writeFileAtomically(
+            depfile, rs::makeDependencies(output, input, program->dependencies));
         if (!deps) {
             std::cerr << "rsc: error: " << deps.error().message << '\n';
             return 1;

@@ -1,11 +1,10 @@
 // rsdump: prints everything a compiled scene file holds.
-#include <iostream>
-
-#include <CLI/CLI.hpp>
-
 #include "sceneio/dump.h"
 #include "sceneio/octree_stats.h"
 #include "sceneio/scene_file.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
 
 int main(int argc, char** argv) {
     CLI::App app{"rsdump: print every field of a RayStorm scene file (.rsb) in a stable text form"};
@@ -14,7 +13,9 @@ int main(int argc, char** argv) {
     bool json = false, octree = false;
     app.add_option("scene", input, "The scene file to print")->required();
     app.add_flag("--json", json, "Print JSON instead of the text form");
-    app.add_flag("--octree", octree, "Print only each group's octree statistics: depth, cells, leaves, references per object, bytes per triangle");
+    app.add_flag("--octree", octree,
+                 "Print only each group's octree statistics: depth, cells, leaves, references per "
+                 "object, bytes per triangle");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
         rs::sceneio::printOctreeStats(file->root(), std::cout);
         return 0;
     }
-    rs::sceneio::dump(file->bytes(), json ? rs::sceneio::DumpFormat::Json : rs::sceneio::DumpFormat::Text,
+    rs::sceneio::dump(file->bytes(),
+                      json ? rs::sceneio::DumpFormat::Json : rs::sceneio::DumpFormat::Text,
                       std::cout);
     return 0;
 }

@@ -16,11 +16,17 @@ std::string num(double v) {
     return buf;
 }
 
-std::string vec(const fb::Vec3& v) { return "<" + num(v.x()) + "," + num(v.y()) + "," + num(v.z()) + ">"; }
+std::string vec(const fb::Vec3& v) {
+    return "<" + num(v.x()) + "," + num(v.y()) + "," + num(v.z()) + ">";
+}
 
-double largest(const fb::Vec3& v) { return std::max({double(v.x()), double(v.y()), double(v.z())}); }
+double largest(const fb::Vec3& v) {
+    return std::max({double(v.x()), double(v.y()), double(v.z())});
+}
 
-bool nonzero(const fb::Vec3& v) { return largest(v) > 1e-6; }
+bool nonzero(const fb::Vec3& v) {
+    return largest(v) > 1e-6;
+}
 
 // POV-Ray multiplies a finish's ambient by the pigment; RayStorm's ambient is the surface's
 // AMBIENT times the world's, whatever the diffuse colour, so the finish carries the quotient.
@@ -41,8 +47,8 @@ std::string material(const fb::Surface& s) {
         // refracted ray does; its own colour stays the diffuse one.
         fb::Vec3 tint(t.x() / filter, t.y() / filter, t.z() / filter);
         if (!nonzero(d)) colour = tint;
-        pigment = "pigment { rgbf <" + num(colour.x()) + "," + num(colour.y()) + "," + num(colour.z()) + "," +
-                  num(std::min(filter, 1.0)) + "> }";
+        pigment = "pigment { rgbf <" + num(colour.x()) + "," + num(colour.y()) + "," +
+                  num(colour.z()) + "," + num(std::min(filter, 1.0)) + "> }";
     } else {
         pigment = "pigment { rgb " + vec(d) + " }";
     }
@@ -61,8 +67,8 @@ std::string material(const fb::Surface& s) {
         // RayStorm's object fog keeps 0.5^(length/FOGLEN) of the light; POV-Ray's exponential
         // fade (fade_power 1001) keeps exp(-length/fade_distance).
         if (s.foglen() > 1e-6f)
-            interior += " fade_distance " + num(s.foglen() / std::log(2.0)) + " fade_power 1001 fade_color rgb " +
-                        vec(t);
+            interior += " fade_distance " + num(s.foglen() / std::log(2.0)) +
+                        " fade_power 1001 fade_color rgb " + vec(t);
         interior += " }";
     }
     return "material { texture { " + pigment + " " + finish + " }" + interior + " }";
@@ -70,8 +76,10 @@ std::string material(const fb::Surface& s) {
 
 } // namespace
 
-Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const PovSampling& sampling) {
-    if (!file.jobs() || jobIndex >= file.jobs()->size()) return makeError("no job " + std::to_string(jobIndex));
+Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex,
+                            const PovSampling& sampling) {
+    if (!file.jobs() || jobIndex >= file.jobs()->size())
+        return makeError("no job " + std::to_string(jobIndex));
     const fb::Job& job = *file.jobs()->Get(jobIndex);
     const fb::Scene& scene = *file.scenes()->Get(job.scene());
     if (scene.actors() && scene.actors()->size() > 0)
@@ -83,9 +91,11 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
     const fb::Camera& cam = *job.camera();
     const fb::World& world = *job.world();
 
-    s += "// Translated by rsaccuracy from " + std::string(file.source() ? file.source()->str() : "?") +
-         ", job " + std::to_string(jobIndex) + ", for POV-Ray 3.7\n#version 3.7;\n";
-    s += "global_settings { assumed_gamma 1.0 max_trace_level 6 adc_bailout 0.002 ambient_light rgb " +
+    s += "// Translated by rsaccuracy from " +
+         std::string(file.source() ? file.source()->str() : "?") + ", job " +
+         std::to_string(jobIndex) + ", for POV-Ray 3.7\n#version 3.7;\n";
+    s += "global_settings { assumed_gamma 1.0 max_trace_level 6 adc_bailout 0.002 ambient_light "
+         "rgb " +
          vec(*world.ambient()) + " }\n";
     s += "background { rgb " + vec(*world.background()) + " }\n";
 
@@ -105,10 +115,11 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
         double dx = v.x() - p.x(), dy = v.y() - p.y(), dz = v.z() - p.z();
         double len = std::sqrt(dx * dx + dy * dy + dz * dz);
         double f = cam.focal_distance() / len;
-        s += " aperture " + num(4.0 * cam.aperture()) + " blur_samples " + std::to_string(sampling.blurSamples) +
-             " focal_point <" + num(p.x() + f * dx) + "," + num(p.y() + f * dy) + "," + num(p.z() + f * dz) +
-             "> confidence 0.99 variance 0";
-        notes.insert("focal blur: POV-Ray's focal plane for RayStorm's focal sphere, its aperture calibrated once");
+        s += " aperture " + num(4.0 * cam.aperture()) + " blur_samples " +
+             std::to_string(sampling.blurSamples) + " focal_point <" + num(p.x() + f * dx) + "," +
+             num(p.y() + f * dy) + "," + num(p.z() + f * dz) + "> confidence 0.99 variance 0";
+        notes.insert("focal blur: POV-Ray's focal plane for RayStorm's focal sphere, its aperture "
+                     "calibrated once");
     }
     s += " }\n";
 
@@ -116,10 +127,12 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
         // RayStorm's fog keeps 0.5^(distance/FOGLEN); POV-Ray's keeps exp(-distance/distance).
         double distance = world.fog_length() / std::log(2.0);
         if (world.fog_height() > 0.0f)
-            s += "fog { fog_type 2 distance " + num(distance) + " color rgb " + vec(*world.fog_color()) +
-                 " fog_offset " + num(world.fog_height()) + " fog_alt 0.01 up y }\n";
+            s += "fog { fog_type 2 distance " + num(distance) + " color rgb " +
+                 vec(*world.fog_color()) + " fog_offset " + num(world.fog_height()) +
+                 " fog_alt 0.01 up y }\n";
         else
-            s += "fog { fog_type 1 distance " + num(distance) + " color rgb " + vec(*world.fog_color()) + " }\n";
+            s += "fog { fog_type 1 distance " + num(distance) + " color rgb " +
+                 vec(*world.fog_color()) + " }\n";
         notes.insert("global fog approximated by POV-Ray's fog");
     }
     if (world.backdrop() >= 0) notes.insert("backdrop picture left out");
@@ -156,7 +169,8 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
         if (surface->bright()) notes.insert("BRIGHT left out");
         if (surface->transluc() > 0.0f) notes.insert("translucency left out");
         if (surface->foglen() > 0.0f && nonzero(*surface->transpar()))
-            notes.insert("object fog as POV-Ray's fade, which darkens where RayStorm's turns to the TRANSPAR colour");
+            notes.insert("object fog as POV-Ray's fade, which darkens where RayStorm's turns to "
+                         "the TRANSPAR colour");
     }
     for (size_t i = 0; i < materials.size(); ++i)
         s += "#declare M" + std::to_string(i) + " = " + materials[i] + "\n";
@@ -172,7 +186,8 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
     for (const fb::Group* g : *scene.groups()) {
         if (g->spheres())
             for (const fb::Sphere* sp : *g->spheres())
-                s += "sphere { " + vec(sp->center()) + ", " + num(sp->radius()) + mat(sp->surface()) + " }\n";
+                s += "sphere { " + vec(sp->center()) + ", " + num(sp->radius()) +
+                     mat(sp->surface()) + " }\n";
         if (!g->triangles() || g->triangles()->size() == 0) continue;
         // One mesh per surface keeps big groups fast to parse.
         std::map<uint32_t, std::string> meshes;
@@ -184,10 +199,12 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex, const 
             std::string& m = meshes[surface];
             if (phong) {
                 const auto& n = *g->normals();
-                m += " smooth_triangle { " + vec(*v[t->v0()]) + "," + vec(*n[t->v0()]) + "," + vec(*v[t->v1()]) +
-                     "," + vec(*n[t->v1()]) + "," + vec(*v[t->v2()]) + "," + vec(*n[t->v2()]) + " }\n";
+                m += " smooth_triangle { " + vec(*v[t->v0()]) + "," + vec(*n[t->v0()]) + "," +
+                     vec(*v[t->v1()]) + "," + vec(*n[t->v1()]) + "," + vec(*v[t->v2()]) + "," +
+                     vec(*n[t->v2()]) + " }\n";
             } else {
-                m += " triangle { " + vec(*v[t->v0()]) + "," + vec(*v[t->v1()]) + "," + vec(*v[t->v2()]) + " }\n";
+                m += " triangle { " + vec(*v[t->v0()]) + "," + vec(*v[t->v1()]) + "," +
+                     vec(*v[t->v2()]) + " }\n";
             }
         }
         for (const auto& [surface, body] : meshes) s += "mesh {\n" + body + mat(surface) + "\n}\n";

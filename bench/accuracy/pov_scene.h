@@ -15,9 +15,9 @@
 namespace rs::bench {
 
 struct PovSampling {
-    uint32_t areaSide = 1;     // area_light grid per axis for lights with SIZE (1 = point)
-    bool adaptiveArea = true;  // `adaptive 1` (measured runs) or the full jittered grid (reference)
-    uint32_t blurSamples = 0;  // focal_blur samples when the camera has an aperture (0 = no blur)
+    uint32_t areaSide = 1;    // area_light grid per axis for lights with SIZE (1 = point)
+    bool adaptiveArea = true; // `adaptive 1` (measured runs) or the full jittered grid (reference)
+    uint32_t blurSamples = 0; // focal_blur samples when the camera has an aperture (0 = no blur)
 };
 
 struct PovScene {

@@ -4,21 +4,19 @@
 // for POV-Ray 3.7 with its adaptive antialiasing, adaptive area lights and focal blur, against
 // POV-Ray's own converged reference. It writes the measurements as CSV, one chart per scene
 // (gnuplot) and a Markdown page with the charts and tables.
-#include "child.h"
-#include "pov_scene.h"
-
 #include "base/diagnostics.h"
 #include "base/files.h"
 #include "base/progress.h"
 #include "base/source.h"
+#include "child.h"
 #include "compiler/compiler.h"
 #include "image/compare.h"
 #include "image/image.h"
+#include "pov_scene.h"
 #include "render/renderer.h"
 #include "sceneio/scene_file.h"
 
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -43,16 +41,16 @@ constexpr uint32_t kMaxRepeats = 20;
 struct Options {
     std::vector<std::string> scenes;
     std::string out = "accuracy-results";
-    std::string doc;       // the Markdown page; its charts go to <its directory>/accuracy/
+    std::string doc; // the Markdown page; its charts go to <its directory>/accuracy/
     uint32_t referenceSide = 32;
     uint32_t maxSamples = 8;
-    uint32_t repeat = 3;   // each timed render runs this often and keeps the fastest
+    uint32_t repeat = 3; // each timed render runs this often and keeps the fastest
     unsigned threads = 0;
     bool povray = true;
-    uint32_t povReferenceDepth = 9;  // +AM1 +R: a jittered R×R grid in every pixel
-    uint32_t povReferenceArea = 12;  // full jittered area_light grid per axis
+    uint32_t povReferenceDepth = 9; // +AM1 +R: a jittered R×R grid in every pixel
+    uint32_t povReferenceArea = 12; // full jittered area_light grid per axis
     uint32_t povReferenceBlur = 1024;
-    uint32_t povMaxDepth = 4;        // +AM2 +R0..4
+    uint32_t povMaxDepth = 4; // +AM2 +R0..4
     bool quiet = false;
 };
 
@@ -65,7 +63,7 @@ struct Measurement {
 };
 
 struct Family {
-    std::string renderer;        // "rsrun" or "povray"
+    std::string renderer; // "rsrun" or "povray"
     std::vector<Measurement> runs;
     double referenceSeconds = 0.0;
     std::string referenceDescription;
@@ -78,7 +76,7 @@ struct SceneResult {
     bool areaLights = false, depthOfField = false;
     Family ours;
     std::optional<Family> pov;
-    std::string povSkipped;                  // why there is no POV-Ray family
+    std::string povSkipped; // why there is no POV-Ray family
     std::vector<std::string> povApproximations;
     std::optional<ImageDifference> referencesApart; // our reference against POV-Ray's
 };
@@ -88,7 +86,9 @@ struct SceneResult {
     std::exit(1);
 }
 
-std::string sceneName(const std::string& path) { return fs::path(path).stem().string(); }
+std::string sceneName(const std::string& path) {
+    return fs::path(path).stem().string();
+}
 
 Image mustRead(const std::string& path) {
     auto image = readImage(path);
@@ -110,7 +110,8 @@ void mustWrite(const std::string& path, const std::string& text) {
 // Counts the renders ahead so the progress line can say how far the whole run is.
 class Progress {
   public:
-    Progress(size_t total, bool enabled) : line_("accuracy", enabled), total_(std::max<size_t>(total, 1)) {}
+    Progress(size_t total, bool enabled)
+        : line_("accuracy", enabled), total_(std::max<size_t>(total, 1)) {}
     void step() { line_.update(double(++done_) / total_); }
     void finish() { line_.finish(); }
 
@@ -136,7 +137,8 @@ Scene compile(const std::string& path) {
 }
 
 const fb::Job& firstJob(const Scene& s) {
-    if (!s.file.root().jobs() || s.file.root().jobs()->size() == 0) die(s.path + " has no STARTRENDER");
+    if (!s.file.root().jobs() || s.file.root().jobs()->size() == 0)
+        die(s.path + " has no STARTRENDER");
     return *s.file.root().jobs()->Get(0);
 }
 
@@ -173,9 +175,10 @@ class Runner {
         writeOrDie(dir + "/reference.png", reference);
         r.ours.renderer = "rsrun";
         r.ours.referenceSeconds = stats.seconds;
-        r.ours.referenceDescription = "rsrun --reference " + std::to_string(o_.referenceSide) + " (" +
-                                      std::to_string(o_.referenceSide * o_.referenceSide) +
-                                      " jittered samples in every pixel, each with its own point on the lens and on every light)";
+        r.ours.referenceDescription = "rsrun --reference " + std::to_string(o_.referenceSide) +
+                                      " (" + std::to_string(o_.referenceSide * o_.referenceSide) +
+                                      " jittered samples in every pixel, each with its own point "
+                                      "on the lens and on every light)";
 
         uint32_t distribMax = r.areaLights ? o_.maxSamples : 1;
         for (uint32_t a = 1; a <= o_.maxSamples; ++a)
@@ -187,7 +190,8 @@ class Runner {
                 Measurement m{a, d, INFINITY, {}};
                 Image picture;
                 double spent = 0.0;
-                for (uint32_t k = 0; k < o_.repeat || (spent < kMinTimedSeconds && k < kMaxRepeats); ++k) {
+                for (uint32_t k = 0; k < o_.repeat || (spent < kMinTimedSeconds && k < kMaxRepeats);
+                     ++k) {
                     render::RenderStats s;
                     picture = render::renderJob(scene.file.root(), 0, o, &s);
                     m.seconds = std::min(m.seconds, s.seconds);
@@ -207,7 +211,8 @@ class Runner {
     size_t renders(const Scene& scene) const {
         size_t distrib = hasAreaLights(scene) ? o_.maxSamples : 1;
         size_t n = 1 + o_.maxSamples * distrib;
-        if (o_.povray) n += 1 + povFirstValues(scene).size() * (hasAreaLights(scene) ? o_.maxSamples : 1);
+        if (o_.povray)
+            n += 1 + povFirstValues(scene).size() * (hasAreaLights(scene) ? o_.maxSamples : 1);
         return n;
     }
 
@@ -240,13 +245,15 @@ class Runner {
         double seconds = 0.0;
     };
 
-    PovRun runPov(const Scene& scene, const std::string& dir, const std::string& stem, const PovSampling& sampling,
-                  const std::vector<std::string>& antialias, bool timed) {
+    PovRun runPov(const Scene& scene, const std::string& dir, const std::string& stem,
+                  const PovSampling& sampling, const std::vector<std::string>& antialias,
+                  bool timed) {
         auto pov = povScene(scene.file.root(), 0, sampling);
         if (!pov) die(pov.error().message);
         mustWrite(dir + "/" + stem + ".pov", pov->text);
         const fb::Job& job = firstJob(scene);
-        unsigned threads = o_.threads ? o_.threads : std::max(1u, std::thread::hardware_concurrency());
+        unsigned threads =
+            o_.threads ? o_.threads : std::max(1u, std::thread::hardware_concurrency());
         std::vector<std::string> args{"povray",
                                       "+I" + stem + ".pov",
                                       "+O" + stem + ".png",
@@ -262,7 +269,8 @@ class Runner {
         PovRun best{{}, INFINITY};
         double spent = 0.0;
         // A reference runs once; a measured run as often as the renders of ours.
-        for (uint32_t k = 0; k < (timed ? o_.repeat : 1) || (timed && spent < kMinTimedSeconds && k < kMaxRepeats);
+        for (uint32_t k = 0;
+             k < (timed ? o_.repeat : 1) || (timed && spent < kMinTimedSeconds && k < kMaxRepeats);
              ++k) {
             ChildResult c = run(args, dir, dir + "/" + stem + ".log");
             if (!c.ok) die("povray failed on " + dir + "/" + stem + ".pov (see " + stem + ".log)");
@@ -275,8 +283,8 @@ class Runner {
         return best;
     }
 
-    void measurePov(const Scene& scene, SceneResult& r, const Image& ourReference, const std::string& dir,
-                    Progress& progress) {
+    void measurePov(const Scene& scene, SceneResult& r, const Image& ourReference,
+                    const std::string& dir, Progress& progress) {
         // With blur and area lights on, so that the notes say what those translations approximate.
         auto probe = povScene(scene.file.root(), 0, PovSampling{2, true, 4});
         if (!probe) {
@@ -289,18 +297,20 @@ class Runner {
         f.renderer = "povray";
 
         PovSampling refSampling{o_.povReferenceArea, false, o_.povReferenceBlur};
-        std::vector<std::string> refAa{"+AM1", "+A0.0", "+R" + std::to_string(o_.povReferenceDepth), "+J1.0"};
+        std::vector<std::string> refAa{"+AM1", "+A0.0", "+R" + std::to_string(o_.povReferenceDepth),
+                                       "+J1.0"};
         if (blur) refAa = {"-A"};
         PovRun ref = runPov(scene, dir, "pov-reference", refSampling, refAa, false);
         progress.step();
         f.referenceSeconds = ref.seconds;
         f.referenceDescription =
             blur ? "POV-Ray with focal blur of " + std::to_string(o_.povReferenceBlur) + " samples"
-                 : "POV-Ray +AM1 +A0.0 +R" + std::to_string(o_.povReferenceDepth) + " +J1.0 (a jittered " +
-                       std::to_string(o_.povReferenceDepth) + "×" + std::to_string(o_.povReferenceDepth) +
-                       " grid in every pixel)";
+                 : "POV-Ray +AM1 +A0.0 +R" + std::to_string(o_.povReferenceDepth) +
+                       " +J1.0 (a jittered " + std::to_string(o_.povReferenceDepth) + "×" +
+                       std::to_string(o_.povReferenceDepth) + " grid in every pixel)";
         if (r.areaLights)
-            f.referenceDescription += ", area lights a full jittered " + std::to_string(o_.povReferenceArea) + "×" +
+            f.referenceDescription += ", area lights a full jittered " +
+                                      std::to_string(o_.povReferenceArea) + "×" +
                                       std::to_string(o_.povReferenceArea) + " grid";
         r.referencesApart = mustCompare(ourReference, ref.picture);
 
@@ -330,9 +340,9 @@ void writeCsv(const std::string& path, const std::vector<SceneResult>& results) 
         for (const Family* f : {&r.ours, r.pov ? &*r.pov : nullptr}) {
             if (!f) continue;
             for (const Measurement& m : f->runs)
-                csv += r.name + "," + f->renderer + "," + std::to_string(m.first) + "," + std::to_string(m.second) +
-                       "," + g3(m.seconds) + "," + g3(m.error.rmse) + "," + g3(m.error.psnr) + "," +
-                       std::to_string(m.error.maxError) + "\n";
+                csv += r.name + "," + f->renderer + "," + std::to_string(m.first) + "," +
+                       std::to_string(m.second) + "," + g3(m.seconds) + "," + g3(m.error.rmse) +
+                       "," + g3(m.error.psnr) + "," + std::to_string(m.error.maxError) + "\n";
         }
     mustWrite(path, csv);
 }
@@ -346,12 +356,13 @@ void writeChart(const SceneResult& r, const std::string& dataPath, const std::st
     int index = 0, oursCurves = 0;
     auto curves = [&](const Family& f, bool ours) {
         std::map<uint32_t, std::vector<const Measurement*>> byFirst;
-        bool single = std::all_of(f.runs.begin(), f.runs.end(), [](const Measurement& m) { return m.second == 1; });
+        bool single = std::all_of(f.runs.begin(), f.runs.end(),
+                                  [](const Measurement& m) { return m.second == 1; });
         for (const Measurement& m : f.runs) byFirst[single ? 0 : m.first].push_back(&m);
         for (const auto& [first, runs] : byFirst) {
             for (const Measurement* m : runs)
-                data += g3(std::max(m->seconds, 1e-4)) + " " + g3(std::max(m->error.rmse, 1e-3)) + " " +
-                        std::to_string(single ? m->first : m->second) + "\n";
+                data += g3(std::max(m->seconds, 1e-4)) + " " + g3(std::max(m->error.rmse, 1e-3)) +
+                        " " + std::to_string(single ? m->first : m->second) + "\n";
             data += "\n\n";
             std::string title;
             if (ours)
@@ -369,10 +380,12 @@ void writeChart(const SceneResult& r, const std::string& dataPath, const std::st
                                                "#cb181d", "#7f2704", "#fb6a4a", "#67000d"};
             size_t k = std::min<size_t>(ours ? index : index - oursCurves, 7);
             std::string colour = ours ? oursColours[k] : povColours[k];
-            plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "'" + dataPath + "' index " +
-                    std::to_string(index) + " using 1:2 with linespoints " +
-                    (ours ? "dt 1 pt 7" : "dt 2 pt 4") + " lc rgb '" + colour + "' lw 1.5 title \"" + title + "\", '" + dataPath +
-                    "' index " + std::to_string(index) + " using 1:2:3 with labels offset 0.8,0.5 tc rgb '" + colour + "' font ',7' notitle";
+            plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "'" + dataPath +
+                    "' index " + std::to_string(index) + " using 1:2 with linespoints " +
+                    (ours ? "dt 1 pt 7" : "dt 2 pt 4") + " lc rgb '" + colour +
+                    "' lw 1.5 title \"" + title + "\", '" + dataPath + "' index " +
+                    std::to_string(index) + " using 1:2:3 with labels offset 0.8,0.5 tc rgb '" +
+                    colour + "' font ',7' notitle";
             ++index;
         }
     };
@@ -381,8 +394,12 @@ void writeChart(const SceneResult& r, const std::string& dataPath, const std::st
     if (r.pov) curves(*r.pov, false);
     mustWrite(dataPath, data);
     std::string script = "set terminal pngcairo noenhanced size 900,600 font 'DejaVu Sans,10'\n"
-                         "set output '" + pngPath + "'\n"
-                         "set title \"" + r.name + ": error against render time (each against its own reference)\"\n"
+                         "set output '" +
+                         pngPath +
+                         "'\n"
+                         "set title \"" +
+                         r.name +
+                         ": error against render time (each against its own reference)\"\n"
                          "set logscale xy\nset grid\nset key outside right top\n"
                          "set xlabel 'render time (s)'\nset ylabel 'RMSE (0..255)'\n" +
                          plot + "\n";
@@ -391,17 +408,23 @@ void writeChart(const SceneResult& r, const std::string& dataPath, const std::st
     if (!c.ok) die("gnuplot failed on " + scriptPath + ":\n" + c.output);
 }
 
-std::string cell(const Measurement& m) { return g3(m.error.rmse) + " / " + g3(m.seconds) + " s"; }
+std::string cell(const Measurement& m) {
+    return g3(m.error.rmse) + " / " + g3(m.seconds) + " s";
+}
 
 // The measurements as a matrix: rows the first setting, columns the second.
 std::string table(const Family& f, const std::string& firstLabel, const std::string& secondLabel) {
     std::vector<uint32_t> firsts, seconds;
     for (const Measurement& m : f.runs) {
-        if (std::find(firsts.begin(), firsts.end(), m.first) == firsts.end()) firsts.push_back(m.first);
-        if (std::find(seconds.begin(), seconds.end(), m.second) == seconds.end()) seconds.push_back(m.second);
+        if (std::find(firsts.begin(), firsts.end(), m.first) == firsts.end())
+            firsts.push_back(m.first);
+        if (std::find(seconds.begin(), seconds.end(), m.second) == seconds.end())
+            seconds.push_back(m.second);
     }
     std::string t = "| " + firstLabel + " |";
-    for (uint32_t s : seconds) t += seconds.size() == 1 ? " RMSE / time |" : " " + secondLabel + " " + std::to_string(s) + " |";
+    for (uint32_t s : seconds)
+        t += seconds.size() == 1 ? " RMSE / time |"
+                                 : " " + secondLabel + " " + std::to_string(s) + " |";
     t += "\n|---|";
     for (size_t i = 0; i < seconds.size(); ++i) t += "---|";
     t += "\n";
@@ -425,7 +448,8 @@ const Measurement* fastestWithin(const Family& f, double limit) {
 
 std::string describeSetting(const Family& f, const Measurement& m, bool area, bool blur) {
     if (f.renderer == "rsrun")
-        return "ANTIALIAS " + std::to_string(m.first) + (area ? ", DISTRIB " + std::to_string(m.second) : "");
+        return "ANTIALIAS " + std::to_string(m.first) +
+               (area ? ", DISTRIB " + std::to_string(m.second) : "");
     std::string s = blur ? "blur_samples " + std::to_string(m.first * m.first)
                          : (m.first == 0 ? "-A" : "+AM2 +R" + std::to_string(m.first));
     if (area) s += ", area " + std::to_string(m.second) + "×" + std::to_string(m.second);
@@ -450,28 +474,41 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
     std::time_t t = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&t));
     std::string d = "# Accuracy against render time\n\n";
-    d += "Written by `tools/accuracy` on " + std::string(date) + " (" + machine() + ", " + std::to_string(threads) +
-         " threads). Every figure on this page is a measurement of that run; run the command again to "
+    d += "Written by `tools/accuracy` on " + std::string(date) + " (" + machine() + ", " +
+         std::to_string(threads) +
+         " threads). Every figure on this page is a measurement of that run; run the command again "
+         "to "
          "measure your machine (docs/tools.md describes its options).\n\n";
-    d += "## Method\n\n"
-         "- Each scene's first job is rendered once as a converged reference, then at every "
-         "ANTIALIAS 1.." + std::to_string(o.maxSamples) + " and, where the scene has area lights (a light with "
-         "SIZE and SHADOW), every DISTRIB SOFTSHADOW 1.." + std::to_string(o.maxSamples) + " (scenes without one "
-         "render the same picture at every DISTRIB, so only DISTRIB 1 is run).\n"
-         "- The error is the RMSE over all channels on the 0..255 scale against the reference "
-         "(`rsrun --compare` prints the same measure); the time is the render alone (no start-up, "
-         "no scene loading), the fastest of " + std::to_string(o.repeat) + " runs.\n"
-         "- POV-Ray 3.7 renders the same scene translated by rsaccuracy (geometry, camera, lights "
-         "and surface attributes; what the translation leaves out is listed per scene). Its "
-         "settings: adaptive antialiasing `+AM2 +A0.1 +R0..." + std::to_string(o.povMaxDepth) + "` (0 = off), "
-         "area lights of n×n with `adaptive 1 jitter circular orient`, and for a camera with an "
-         "aperture `focal_blur` with n² `blur_samples` instead of antialiasing. Its time is its own "
-         "Trace Time (no parsing), with as many threads; its error is against its own converged "
-         "reference, since its shading differs from RayStorm's.\n"
-         "- Both renderers' references are listed with how far apart they are: that number is "
-         "how close the translation is, not an error of either renderer.\n\n";
-    d += "## Summary\n\nThe fastest setting that brings the RMSE to 1 or below (one grey level), and to "
-         "2 or below:\n\n| scene | rsrun, RMSE ≤ 1 | POV-Ray, RMSE ≤ 1 | rsrun, RMSE ≤ 2 | POV-Ray, RMSE ≤ 2 |\n"
+    d +=
+        "## Method\n\n"
+        "- Each scene's first job is rendered once as a converged reference, then at every "
+        "ANTIALIAS 1.." +
+        std::to_string(o.maxSamples) +
+        " and, where the scene has area lights (a light with "
+        "SIZE and SHADOW), every DISTRIB SOFTSHADOW 1.." +
+        std::to_string(o.maxSamples) +
+        " (scenes without one "
+        "render the same picture at every DISTRIB, so only DISTRIB 1 is run).\n"
+        "- The error is the RMSE over all channels on the 0..255 scale against the reference "
+        "(`rsrun --compare` prints the same measure); the time is the render alone (no start-up, "
+        "no scene loading), the fastest of " +
+        std::to_string(o.repeat) +
+        " runs.\n"
+        "- POV-Ray 3.7 renders the same scene translated by rsaccuracy (geometry, camera, lights "
+        "and surface attributes; what the translation leaves out is listed per scene). Its "
+        "settings: adaptive antialiasing `+AM2 +A0.1 +R0..." +
+        std::to_string(o.povMaxDepth) +
+        "` (0 = off), "
+        "area lights of n×n with `adaptive 1 jitter circular orient`, and for a camera with an "
+        "aperture `focal_blur` with n² `blur_samples` instead of antialiasing. Its time is its own "
+        "Trace Time (no parsing), with as many threads; its error is against its own converged "
+        "reference, since its shading differs from RayStorm's.\n"
+        "- Both renderers' references are listed with how far apart they are: that number is "
+        "how close the translation is, not an error of either renderer.\n\n";
+    d += "## Summary\n\nThe fastest setting that brings the RMSE to 1 or below (one grey level), "
+         "and to "
+         "2 or below:\n\n| scene | rsrun, RMSE ≤ 1 | POV-Ray, RMSE ≤ 1 | rsrun, RMSE ≤ 2 | "
+         "POV-Ray, RMSE ≤ 2 |\n"
          "|---|---|---|---|---|\n";
     for (const SceneResult& r : results) {
         d += "| " + r.name + " |";
@@ -483,21 +520,26 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
                 else if (!m)
                     d += " not reached |";
                 else
-                    d += " " + describeSetting(*f, *m, r.areaLights, r.depthOfField && f->renderer == "povray") +
+                    d += " " +
+                         describeSetting(*f, *m, r.areaLights,
+                                         r.depthOfField && f->renderer == "povray") +
                          ": " + g3(m->seconds) + " s |";
             }
         d += "\n";
     }
     for (const SceneResult& r : results) {
         d += "\n## " + r.name + "\n\n";
-        d += "`scenes/" + r.name + ".ray`, " + std::to_string(r.width) + "×" + std::to_string(r.height) +
-             "; the script itself asks for ANTIALIAS " + std::to_string(r.jobAntialias) + ", DISTRIB SOFTSHADOW " +
-             std::to_string(r.jobSoftShadow) + (r.depthOfField ? "; depth of field (active from ANTIALIAS 2)" : "") +
-             ".\n\n";
+        d += "`scenes/" + r.name + ".ray`, " + std::to_string(r.width) + "×" +
+             std::to_string(r.height) + "; the script itself asks for ANTIALIAS " +
+             std::to_string(r.jobAntialias) + ", DISTRIB SOFTSHADOW " +
+             std::to_string(r.jobSoftShadow) +
+             (r.depthOfField ? "; depth of field (active from ANTIALIAS 2)" : "") + ".\n\n";
         d += "![" + r.name + "](" + chartDir + "/" + r.name + ".png)\n\n";
-        d += "Reference: " + r.ours.referenceDescription + ", " + g3(r.ours.referenceSeconds) + " s.\n";
+        d += "Reference: " + r.ours.referenceDescription + ", " + g3(r.ours.referenceSeconds) +
+             " s.\n";
         if (r.pov) {
-            d += "POV-Ray reference: " + r.pov->referenceDescription + ", " + g3(r.pov->referenceSeconds) + " s.\n";
+            d += "POV-Ray reference: " + r.pov->referenceDescription + ", " +
+                 g3(r.pov->referenceSeconds) + " s.\n";
             if (r.referencesApart)
                 d += "The two references differ by RMSE " + g3(r.referencesApart->rmse) + ".\n";
             if (!r.povApproximations.empty()) {
@@ -521,18 +563,37 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
 
 int runAccuracy(int argc, char** argv) {
     Options o;
-    CLI::App app{"rsaccuracy: chart error against render time for rsrun's and POV-Ray's sampling settings"};
-    app.add_option("scenes", o.scenes, "Scene scripts (.ray) to measure")->required()->check(CLI::ExistingFile);
-    app.add_option("--out", o.out, "Directory for references, renders, POV-Ray scenes, data and CSV (default: accuracy-results)");
-    app.add_option("--doc", o.doc, "Write the Markdown page here; its charts go to the folder 'accuracy' beside it");
-    app.add_option("--reference", o.referenceSide, "rsrun reference samples per axis (default 32)")->check(CLI::Range(2, 64));
-    app.add_option("--max", o.maxSamples, "Largest ANTIALIAS, DISTRIB, POV-Ray area grid and blur n (default 8)")->check(CLI::Range(1, 8));
-    app.add_option("--repeat", o.repeat, "Time every render this often and keep the fastest (default 3)")->check(CLI::Range(1, 20));
-    app.add_option("--threads", o.threads, "Threads for both renderers (default: every core)")->check(CLI::PositiveNumber);
+    CLI::App app{
+        "rsaccuracy: chart error against render time for rsrun's and POV-Ray's sampling settings"};
+    app.add_option("scenes", o.scenes, "Scene scripts (.ray) to measure")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--out", o.out,
+                   "Directory for references, renders, POV-Ray scenes, data and CSV (default: "
+                   "accuracy-results)");
+    app.add_option(
+        "--doc", o.doc,
+        "Write the Markdown page here; its charts go to the folder 'accuracy' beside it");
+    app.add_option("--reference", o.referenceSide, "rsrun reference samples per axis (default 32)")
+        ->check(CLI::Range(2, 64));
+    app.add_option("--max", o.maxSamples,
+                   "Largest ANTIALIAS, DISTRIB, POV-Ray area grid and blur n (default 8)")
+        ->check(CLI::Range(1, 8));
+    app.add_option("--repeat", o.repeat,
+                   "Time every render this often and keep the fastest (default 3)")
+        ->check(CLI::Range(1, 20));
+    app.add_option("--threads", o.threads, "Threads for both renderers (default: every core)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--povray", o.povray, "Measure POV-Ray too (1, the default) or not (0)");
-    app.add_option("--pov-reference-depth", o.povReferenceDepth, "POV-Ray reference +AM1 +R depth (default 9)")->check(CLI::Range(2, 9));
-    app.add_option("--pov-reference-area", o.povReferenceArea, "POV-Ray reference area light grid per axis (default 12)")->check(CLI::Range(2, 64));
-    app.add_option("--pov-max-depth", o.povMaxDepth, "Largest POV-Ray +AM2 depth measured (default 4)")->check(CLI::Range(1, 9));
+    app.add_option("--pov-reference-depth", o.povReferenceDepth,
+                   "POV-Ray reference +AM1 +R depth (default 9)")
+        ->check(CLI::Range(2, 9));
+    app.add_option("--pov-reference-area", o.povReferenceArea,
+                   "POV-Ray reference area light grid per axis (default 12)")
+        ->check(CLI::Range(2, 64));
+    app.add_option("--pov-max-depth", o.povMaxDepth,
+                   "Largest POV-Ray +AM2 depth measured (default 4)")
+        ->check(CLI::Range(1, 9));
     app.add_flag("-q,--quiet", o.quiet, "No progress line");
     try {
         app.parse(argc, argv);
@@ -554,14 +615,18 @@ int runAccuracy(int argc, char** argv) {
         const SceneResult& r = results.back();
         const Measurement* best = fastestWithin(r.ours, 1.0);
         std::cout << r.name << ": " << r.ours.runs.size() << " rsrun renders"
-                  << (r.pov ? ", " + std::to_string(r.pov->runs.size()) + " POV-Ray renders" : std::string())
-                  << "; RMSE <= 1 " << (best ? "from " + describeSetting(r.ours, *best, r.areaLights, false) : "not reached")
+                  << (r.pov ? ", " + std::to_string(r.pov->runs.size()) + " POV-Ray renders"
+                            : std::string())
+                  << "; RMSE <= 1 "
+                  << (best ? "from " + describeSetting(r.ours, *best, r.areaLights, false)
+                           : "not reached")
                   << std::endl;
     }
     progress.finish();
     writeCsv(o.out + "/accuracy.csv", results);
 
-    std::string chartDir = o.doc.empty() ? fs::absolute(o.out).string() : (fs::path(o.doc).parent_path() / "accuracy").string();
+    std::string chartDir = o.doc.empty() ? fs::absolute(o.out).string()
+                                         : (fs::path(o.doc).parent_path() / "accuracy").string();
     fs::create_directories(chartDir);
     for (const SceneResult& r : results)
         writeChart(r, fs::absolute(o.out + "/" + r.name + "/chart.dat").string(),
@@ -569,10 +634,13 @@ int runAccuracy(int argc, char** argv) {
                    fs::absolute(chartDir + "/" + r.name + ".png").string());
     std::string doc = o.doc.empty() ? o.out + "/accuracy.md" : o.doc;
     writeDoc(o, results, doc, o.doc.empty() ? fs::absolute(o.out).string() : "accuracy");
-    std::cout << "wrote " << doc << ", " << o.out << "/accuracy.csv and the charts in " << chartDir << '\n';
+    std::cout << "wrote " << doc << ", " << o.out << "/accuracy.csv and the charts in " << chartDir
+              << '\n';
     return 0;
 }
 
 } // namespace rs::bench
 
-int main(int argc, char** argv) { return rs::bench::runAccuracy(argc, argv); }
+int main(int argc, char** argv) {
+    return rs::bench::runAccuracy(argc, argv);
+}

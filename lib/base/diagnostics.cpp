@@ -23,9 +23,15 @@ std::string DiagnosticEngine::format(const Diagnostic& d) {
         s += ": ";
     }
     switch (d.severity) {
-    case Severity::Error: s += "error"; break;
-    case Severity::Warning: s += "warning"; break;
-    case Severity::Note: s += "note"; break;
+    case Severity::Error:
+        s += "error";
+        break;
+    case Severity::Warning:
+        s += "warning";
+        break;
+    case Severity::Note:
+        s += "note";
+        break;
     }
     if (d.code != 0) s += '[' + std::to_string(d.code) + ']';
     s += ": ";

@@ -2,12 +2,12 @@
 // which formats it as `file:line:col: error[NNN]: message`, then the source line and a caret.
 #pragma once
 
+#include "base/source.h"
+
 #include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
-
-#include "base/source.h"
 
 namespace rs {
 

@@ -58,6 +58,8 @@ template <> class [[nodiscard]] Expected<void> {
     bool failed_ = false;
 };
 
-inline Error makeError(std::string message, int code = 0) { return Error{std::move(message), code}; }
+inline Error makeError(std::string message, int code = 0) {
+    return Error{std::move(message), code};
+}
 
 } // namespace rs

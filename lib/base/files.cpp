@@ -20,7 +20,8 @@ std::string temporaryName(const std::string& target) {
     static std::atomic<unsigned> counter{0};
     size_t slash = target.find_last_of('/');
     size_t dot = target.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) dot = target.size();
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        dot = target.size();
     return target.substr(0, dot) + ".tmp-" + std::to_string(getpid()) + "-" +
            std::to_string(counter++) + target.substr(dot);
 }

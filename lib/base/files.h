@@ -2,10 +2,10 @@
 // temporary file beside its target and renamed, so a failed run leaves no partial file.
 #pragma once
 
+#include "base/expected.h"
+
 #include <string>
 #include <string_view>
-
-#include "base/expected.h"
 
 namespace rs {
 

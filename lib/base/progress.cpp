@@ -10,7 +10,9 @@ ProgressLine::ProgressLine(std::string label, bool enabled)
     : label_(std::move(label)), active_(enabled && isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()), lastDraw_(start_) {}
 
-ProgressLine::~ProgressLine() { finish(); }
+ProgressLine::~ProgressLine() {
+    finish();
+}
 
 std::string formatDuration(double seconds) {
     if (!std::isfinite(seconds) || seconds < 0) return "?";

@@ -1,8 +1,8 @@
 #include "base/source.h"
 
-#include <algorithm>
-
 #include "base/files.h"
+
+#include <algorithm>
 
 namespace rs {
 

@@ -2,13 +2,13 @@
 // reads, so a SourceLocation can quote its line long after the file was parsed.
 #pragma once
 
+#include "base/expected.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "base/expected.h"
 
 namespace rs {
 

@@ -1,12 +1,12 @@
 #include "compiler/compiler.h"
 
-#include <filesystem>
-
+#include "base/error_codes.h"
 #include "rexx/rexx.h"
 #include "scene/builder.h"
 #include "sceneio/scene_file.h"
-#include "base/error_codes.h"
 #include "script/plain.h"
+
+#include <filesystem>
 
 namespace rs {
 
@@ -26,7 +26,8 @@ bool runScript(const SourceFile& file, CommandHost& host, DiagnosticEngine& diag
 namespace {
 
 std::optional<scene::Program> compileScript(const SourceFile& file, SourceManager& sources,
-                                            DiagnosticEngine& diags, const CompileOptions& options) {
+                                            DiagnosticEngine& diags,
+                                            const CompileOptions& options) {
     scene::BuilderOptions builderOptions;
     std::filesystem::path dir = std::filesystem::path(file.path()).parent_path();
     builderOptions.scriptDirectory = dir.empty() ? "." : dir.string();

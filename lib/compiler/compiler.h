@@ -2,15 +2,15 @@
 // → command stream → scene builder → scene model → scene file bytes.
 #pragma once
 
-#include <functional>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "base/diagnostics.h"
 #include "base/source.h"
 #include "scene/model.h"
 #include "script/command.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace rs {
 

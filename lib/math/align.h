@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <glm/glm.hpp>
 
 namespace rs {

@@ -42,7 +42,8 @@ glm::dvec3 endSlope(std::span<const Key> track, const Key& key, const glm::dvec3
     return (next->value - startValue) / (next->to - key.from);
 }
 
-glm::dvec3 startSlope(std::span<const Key> track, const Key& key, const glm::dvec3& startValue, int depth) {
+glm::dvec3 startSlope(std::span<const Key> track, const Key& key, const glm::dvec3& startValue,
+                      int depth) {
     // The segment that ends where this one begins, if the motion runs on without a hold.
     const Key* before = nullptr;
     for (const Key& k : track)
@@ -63,7 +64,8 @@ glm::dvec3 valueAt(std::span<const Key> track, double t, int depth) {
     if (!k.spline) return a + u * (b - a);
     glm::dvec3 m0 = startSlope(track, k, a, depth) * length, m1 = endSlope(track, k, a) * length;
     double u2 = u * u, u3 = u2 * u;
-    return (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * b + (u3 - u2) * m1;
+    return (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * b +
+           (u3 - u2) * m1;
 }
 
 } // namespace

@@ -16,10 +16,9 @@
 #pragma once
 
 #include <cstddef>
-#include <span>
-
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <span>
 
 namespace rs {
 

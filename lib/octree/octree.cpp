@@ -289,12 +289,14 @@ bool leafRefs(const Octree& tree, const Cell& leaf, std::vector<uint32_t>& out) 
     if (isInner(leaf.info)) return false;
     if (!isShortLeaf(leaf.info)) {
         if (uint64_t{leaf.first} + count > tree.refs.size()) return false;
-        out.insert(out.end(), tree.refs.begin() + leaf.first, tree.refs.begin() + leaf.first + count);
+        out.insert(out.end(), tree.refs.begin() + leaf.first,
+                   tree.refs.begin() + leaf.first + count);
         return true;
     }
     if (uint64_t{leaf.first} + shortBlocks(count) > tree.shortRefs.size()) return false;
     uint32_t base = shortBase(leaf.info);
-    for (uint32_t i = 0; i < count; ++i) out.push_back(shortRef(tree.shortRefs[leaf.first + i], base));
+    for (uint32_t i = 0; i < count; ++i)
+        out.push_back(shortRef(tree.shortRefs[leaf.first + i], base));
     return true;
 }
 

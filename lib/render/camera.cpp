@@ -1,7 +1,6 @@
 #include "render/camera.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -22,7 +21,8 @@ Camera::Camera(const glm::dvec3& eye, const glm::dvec3& lookpoint, const glm::dv
     frameJ_ = j;
 }
 
-Ray Camera::lensRay(double x, double y, double a, double b, double aperture, double focalDistance) const {
+Ray Camera::lensRay(double x, double y, double a, double b, double aperture,
+                    double focalDistance) const {
     glm::dvec3 d = glm::normalize(corner_ + x * stepX_ + y * stepY_);
     glm::dvec3 offset = aperture * (a * frameI_ + b * frameJ_);
     glm::dvec3 dir = glm::normalize(focalDistance * d - offset);

@@ -4,11 +4,10 @@
 // (xres/2, yres/2) counted from the bottom-left.
 #pragma once
 
-#include <cstdint>
-
-#include <glm/vec3.hpp>
-
 #include "render/geometry.h"
+
+#include <cstdint>
+#include <glm/vec3.hpp>
 
 namespace rs::render {
 
@@ -22,7 +21,8 @@ class Camera {
     // The same ray from a point of a square lens (spec 4.4): the eye moves by
     // aperture·(a·I + b·J) with (a, b) in [−1, 1]², and the ray still meets the unit ray at
     // `focalDistance`, so points on that sphere around the eye stay sharp.
-    Ray lensRay(double x, double y, double a, double b, double aperture, double focalDistance) const;
+    Ray lensRay(double x, double y, double a, double b, double aperture,
+                double focalDistance) const;
     // The same for output pixel (column, row), row 0 at the top.
     Ray pixelRay(uint32_t column, uint32_t row) const {
         return ray(column, static_cast<double>(height_) - 1.0 - row);

@@ -1,7 +1,5 @@
 #include "render/geometry.h"
 
-#include <optional>
-
 #include "octree/octree.h"
 
 #include <algorithm>
@@ -9,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
+#include <optional>
 #include <utility>
 
 #if defined(__SSE2__)
@@ -311,8 +310,7 @@ bool leafScalar(const GroupQuery& q, Range range, const RayData& r, float tMin, 
 // name a primitive. A cell that fails is treated as empty. The stack then holds at most seven
 // waiting siblings per level, and a ray visits no more cells than a line meets in a grid of
 // 2^kMaxDepth cells a side, whatever the cells say.
-inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t children,
-                            uint32_t cellCount) {
+inline bool childrenInRange(uint32_t level, uint32_t first, uint32_t children, uint32_t cellCount) {
     return level < octree::kMaxDepth && uint64_t{first} + children <= cellCount;
 }
 
@@ -562,7 +560,8 @@ fb::Plane SceneGeometry::planeAt(uint32_t index, const ScenePose* pose) const {
     const ActorPose* a = pose && !planeActors_.empty() ? pose->of(planeActors_[index]) : nullptr;
     if (!a) return p;
     glm::vec3 point = a->toWorld(toGlm(p.point())), normal = a->normalToWorld(toGlm(p.normal()));
-    return fb::Plane(fb::Vec3(point.x, point.y, point.z), fb::Vec3(normal.x, normal.y, normal.z), p.surface());
+    return fb::Plane(fb::Vec3(point.x, point.y, point.z), fb::Vec3(normal.x, normal.y, normal.z),
+                     p.surface());
 }
 
 template <bool AnyHit>
@@ -573,7 +572,8 @@ bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId
     for (uint32_t i = 0; i < planes_.size(); ++i) {
         ++counters.primitiveTests;
         float t;
-        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} || !hitPlane(planeAt(i, pose), world, tMin, t))
+        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} ||
+            !hitPlane(planeAt(i, pose), world, tMin, t))
             continue;
         if constexpr (AnyHit) {
             uint32_t s = planes_[i].surface();
@@ -642,7 +642,8 @@ bool SceneGeometry::occluded(const Ray& ray, float tMin, float tMax, PrimitiveId
     return trace<true>(ray, tMin, segment, exclude, opaque, counters, pose);
 }
 
-SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit, const ScenePose* pose) const {
+SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit,
+                                         const ScenePose* pose) const {
     SurfacePoint sp;
     sp.position = ray.origin + hit.t * ray.direction;
     const PrimitiveId& hid = hit.primitive;

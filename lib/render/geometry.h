@@ -144,7 +144,8 @@ class SceneGeometry {
                   std::span<const uint8_t> opaque, TraceCounters& counters,
                   const ScenePose* pose = nullptr) const;
 
-    SurfacePoint surfacePoint(const Ray& ray, const Hit& hit, const ScenePose* pose = nullptr) const;
+    SurfacePoint surfacePoint(const Ray& ray, const Hit& hit,
+                              const ScenePose* pose = nullptr) const;
 
     // Whether any geometry is moved by an actor.
     bool moves() const { return moves_; }
@@ -155,7 +156,8 @@ class SceneGeometry {
   private:
     template <bool AnyHit>
     bool trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
-               std::span<const uint8_t> opaque, TraceCounters& counters, const ScenePose* pose) const;
+               std::span<const uint8_t> opaque, TraceCounters& counters,
+               const ScenePose* pose) const;
     // A plane as it stands in `pose`.
     fb::Plane planeAt(uint32_t index, const ScenePose* pose) const;
 

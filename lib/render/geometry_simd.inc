@@ -213,10 +213,7 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
     const uint16_t* shortRefs = gv.shortRefs.data();
 
     Entry cur{_mm_setr_ps(root.t0[0], root.t0[1], root.t0[2], 0.0f),
-              _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f),
-              root.entry,
-              0,
-              0};
+              _mm_setr_ps(root.t1[0], root.t1[1], root.t1[2], 0.0f), root.entry, 0, 0};
     // Every cell walked starts no later than the limit: the root and a child met by the ray
     // before it, or one taken from the stack after the same test. Only leaves change it.
     float limit = cellLimit(best.t, root);
@@ -256,8 +253,8 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
             __m128 in = _mm_unpacklo_ps(nearIn, farIn), out = _mm_unpacklo_ps(nearOut, farOut);
             __m128 enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(1, 0, 1, 0)), lower4);
             enter = _mm_max_ps(_mm_shuffle_ps(in, in, _MM_SHUFFLE(3, 3, 2, 2)), enter);
-            __m128 leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)),
-                                      _mm_set1_ps(limit));
+            __m128 leave =
+                _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(1, 0, 1, 0)), _mm_set1_ps(limit));
             leave = _mm_min_ps(_mm_shuffle_ps(out, out, _MM_SHUFFLE(3, 3, 2, 2)), leave);
             __m128 enterNear =
                 _mm_max_ps(_mm_shuffle_ps(nearIn, nearIn, _MM_SHUFFLE(2, 2, 2, 2)), enter);
@@ -302,18 +299,12 @@ bool walk(const GroupQuery& q, const RayData& r, float tMin, Nearest& best,
                     met &= ~(1u << k);
                     __m128 far = _mm_load_ps(reinterpret_cast<const float*>(kFar[k]));
                     uint32_t child = static_cast<uint32_t>(k) ^ r.signMask;
-                    stack[top++] = {blend(far, tm, t0),
-                                    blend(far, t1, tm),
-                                    enterT[k],
-                                    first + childSlot(mask, child),
-                                    cur.level + 1};
+                    stack[top++] = {blend(far, tm, t0), blend(far, t1, tm), enterT[k],
+                                    first + childSlot(mask, child), cur.level + 1};
                 }
                 uint32_t child = nearest ^ r.signMask;
-                cur = {blend(nearestFar, tm, t0),
-                       blend(nearestFar, t1, tm),
-                       nearestEntry,
-                       first + childSlot(mask, child),
-                       cur.level + 1};
+                cur = {blend(nearestFar, tm, t0), blend(nearestFar, t1, tm), nearestEntry,
+                       first + childSlot(mask, child), cur.level + 1};
                 continue;
             }
         }

@@ -1,19 +1,23 @@
 #include "render/jobs.h"
 
+#include "base/progress.h"
+
 #include <cctype>
 #include <cstdio>
 #include <ostream>
-
-#include "base/progress.h"
 
 namespace rs::render {
 
 ImageFormat toImageFormat(fb::PictureFormat format) {
     switch (format) {
-    case fb::PictureFormat::Ilbm: return ImageFormat::Ilbm;
-    case fb::PictureFormat::Png: return ImageFormat::Png;
-    case fb::PictureFormat::Tga: return ImageFormat::Tga;
-    case fb::PictureFormat::Jpeg: return ImageFormat::Jpeg;
+    case fb::PictureFormat::Ilbm:
+        return ImageFormat::Ilbm;
+    case fb::PictureFormat::Png:
+        return ImageFormat::Png;
+    case fb::PictureFormat::Tga:
+        return ImageFormat::Tga;
+    case fb::PictureFormat::Jpeg:
+        return ImageFormat::Jpeg;
     }
     return ImageFormat::Ilbm;
 }
@@ -52,19 +56,22 @@ void listJobs(const fb::SceneFile& file, std::ostream& out) {
             out << " (no SAVEPIC)";
         } else {
             for (const fb::Output* o : *j.outputs())
-                out << " -> " << o->name()->str() << " (" << formatName(toImageFormat(o->format())) << ")";
+                out << " -> " << o->name()->str() << " (" << formatName(toImageFormat(o->format()))
+                    << ")";
         }
         out << "\n";
     }
 }
 
-Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job, const std::string& directory,
-                               const RenderOptions& options, RenderStats* stats, Image* rendered) {
+Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job,
+                               const std::string& directory, const RenderOptions& options,
+                               RenderStats* stats, Image* rendered) {
     const fb::Job& j = *file.jobs()->Get(job);
     Image image = renderJob(file, job, options, stats);
     if (j.outputs())
         for (const fb::Output* o : *j.outputs()) {
-            auto written = writeImage(joinPath(directory, o->name()->str()), image, toImageFormat(o->format()));
+            auto written = writeImage(joinPath(directory, o->name()->str()), image,
+                                      toImageFormat(o->format()));
             if (!written) return written;
         }
     if (rendered) *rendered = std::move(image);
@@ -89,7 +96,8 @@ Expected<std::string> compareWithFile(const Image& rendered, const std::string& 
     auto difference = compareImages(rendered, *reference);
     if (!difference) return makeError(referencePath + ": " + difference.error().message);
     char buf[256];
-    std::snprintf(buf, sizeof buf, "RMSE %.4f (%.6f on 0..1), PSNR %.2f dB, largest error %d at (%u, %u)",
+    std::snprintf(buf, sizeof buf,
+                  "RMSE %.4f (%.6f on 0..1), PSNR %.2f dB, largest error %d at (%u, %u)",
                   difference->rmse, difference->rmseUnit, difference->psnr, difference->maxError,
                   difference->maxErrorX, difference->maxErrorY);
     return std::string(buf);
@@ -98,7 +106,8 @@ Expected<std::string> compareWithFile(const Image& rendered, const std::string& 
 Expected<void> writeSampleMap(const std::vector<uint8_t>& map, uint32_t width, uint32_t height,
                               const std::string& path) {
     auto format = formatFromExtension(path);
-    if (!format) return makeError("cannot tell the picture format of '" + path + "' from its extension");
+    if (!format)
+        return makeError("cannot tell the picture format of '" + path + "' from its extension");
     Image image = Image::blank(width, height, 3);
     for (size_t i = 0; i < map.size() && i < size_t{width} * height; ++i)
         if (map[i]) image.pixels[i * 3] = image.pixels[i * 3 + 1] = image.pixels[i * 3 + 2] = 255;
@@ -124,17 +133,20 @@ Expected<std::string> frameName(const std::string& pattern, long frame) {
         size_t widthStart = j;
         while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
         if (j >= pattern.size() || pattern[j] != 'd' || j - widthStart > 2)
-            return makeError("'" + pattern + "' is not a frame pattern: use one %d, %04d or similar");
+            return makeError("'" + pattern +
+                             "' is not a frame pattern: use one %d, %04d or similar");
         int width = j > widthStart ? std::stoi(pattern.substr(widthStart, j - widthStart)) : 0;
         std::string number = std::to_string(frame < 0 ? -frame : frame);
-        if (static_cast<int>(number.size()) < width) number.insert(0, width - number.size(), zero ? '0' : ' ');
+        if (static_cast<int>(number.size()) < width)
+            number.insert(0, width - number.size(), zero ? '0' : ' ');
         if (frame < 0) number.insert(0, "-");
         out += number;
         ++conversions;
         i = j;
     }
     if (conversions != 1)
-        return makeError("the frame pattern '" + pattern + "' needs exactly one %d (e.g. frame%04d.png)");
+        return makeError("the frame pattern '" + pattern +
+                         "' needs exactly one %d (e.g. frame%04d.png)");
     return out;
 }
 
@@ -142,16 +154,17 @@ void printStats(const RenderStats& s, std::ostream& out) {
     const RayCounts& r = s.rays;
     uint64_t total = r.primary + r.shadow + r.reflected + r.refracted;
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "pixels %llu (%llu supersampled), rays %llu (primary %llu, shadow %llu, reflected "
-                  "%llu, refracted %llu)\ntime %s, %.3g rays/s, %.1f node visits and %.1f primitive "
-                  "tests per ray\n",
-                  (unsigned long long)s.pixels, (unsigned long long)s.supersampled, (unsigned long long)total,
-                  (unsigned long long)r.primary, (unsigned long long)r.shadow,
-                  (unsigned long long)r.reflected, (unsigned long long)r.refracted,
-                  formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,
-                  total ? double(r.trace.nodeVisits) / total : 0.0,
-                  total ? double(r.trace.primitiveTests) / total : 0.0);
+    std::snprintf(
+        buf, sizeof buf,
+        "pixels %llu (%llu supersampled), rays %llu (primary %llu, shadow %llu, reflected "
+        "%llu, refracted %llu)\ntime %s, %.3g rays/s, %.1f node visits and %.1f primitive "
+        "tests per ray\n",
+        (unsigned long long)s.pixels, (unsigned long long)s.supersampled, (unsigned long long)total,
+        (unsigned long long)r.primary, (unsigned long long)r.shadow,
+        (unsigned long long)r.reflected, (unsigned long long)r.refracted,
+        formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,
+        total ? double(r.trace.nodeVisits) / total : 0.0,
+        total ? double(r.trace.primitiveTests) / total : 0.0);
     out << buf;
 }
 

@@ -2,14 +2,14 @@
 // SAVEPICs named or to a file the user chose.
 #pragma once
 
-#include <cstdint>
-#include <iosfwd>
-#include <string>
-
 #include "base/expected.h"
 #include "image/compare.h"
 #include "image/image.h"
 #include "render/renderer.h"
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
 
 namespace rs::render {
 
@@ -21,9 +21,9 @@ void listJobs(const fb::SceneFile& file, std::ostream& out);
 
 // Renders `job` and writes it to each of its SAVEPIC outputs, relative to `directory`. The
 // picture is also left in `rendered` when given.
-Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job, const std::string& directory,
-                               const RenderOptions& options, RenderStats* stats,
-                               Image* rendered = nullptr);
+Expected<void> renderToOutputs(const fb::SceneFile& file, uint32_t job,
+                               const std::string& directory, const RenderOptions& options,
+                               RenderStats* stats, Image* rendered = nullptr);
 
 // Renders `job` to `path`, in the format its extension names.
 Expected<void> renderToFile(const fb::SceneFile& file, uint32_t job, const std::string& path,

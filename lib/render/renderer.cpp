@@ -1,17 +1,16 @@
 #include "render/renderer.h"
 
+#include "render/camera.h"
+#include "render/sampling.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-
-#include "render/camera.h"
-#include "render/sampling.h"
 
 namespace rs::render {
 
@@ -44,8 +43,9 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     const double timeFrom = options.timeFrom.value_or(job.time_from());
     const double timeTo = options.timeTo.value_or(options.timeFrom ? timeFrom : job.time_to());
     const bool reference = options.referenceSide > 0;
-    const uint32_t n = reference ? options.referenceSide
-                                 : options.antialias > 0 ? options.antialias : job.antialias()->samples();
+    const uint32_t n = reference               ? options.referenceSide
+                       : options.antialias > 0 ? options.antialias
+                                               : job.antialias()->samples();
     LightSampling lightSampling;
     lightSampling.side = options.softShadow > 0 ? options.softShadow : job.distrib_softshadow();
     lightSampling.jitter = job.world()->random_jitter();
@@ -58,15 +58,18 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     // Only worth it when something moves.
     const uint32_t timeSamples = job.distrib_samples() * job.distrib_samples();
     const bool blur = timeSamples > 1 && timeTo > timeFrom && shader.hasActors();
-    const glm::dvec3 eye0(toGlm(*cam.position())), look0(toGlm(*cam.viewpoint())), up(toGlm(*cam.viewup()));
+    const glm::dvec3 eye0(toGlm(*cam.position())), look0(toGlm(*cam.viewpoint())),
+        up(toGlm(*cam.viewup()));
     const int32_t eyeActor = cam.position_actor(), lookActor = cam.viewpoint_actor();
     // The camera as its actors have moved it; unchanged when that would leave it degenerate.
     auto cameraAt = [&](const ScenePose& pose) {
         glm::dvec3 eye = eye0, look = look0;
         if (const ActorPose* a = pose.of(eyeActor)) eye = glm::dvec3(a->toWorld(glm::vec3(eye0)));
-        if (const ActorPose* a = pose.of(lookActor)) look = glm::dvec3(a->toWorld(glm::vec3(look0)));
+        if (const ActorPose* a = pose.of(lookActor))
+            look = glm::dvec3(a->toWorld(glm::vec3(look0)));
         glm::dvec3 dir = look - eye;
-        if (glm::length(dir) <= 0 || glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
+        if (glm::length(dir) <= 0 ||
+            glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
             return camera;
         return Camera(eye, look, up, cam.fov_x(), cam.fov_y(), job.width(), job.height());
     };
@@ -83,7 +86,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     // Pixels outside the render box keep the backdrop (or black).
     Image image = Image::blank(job.width(), job.height(), 3);
     for (uint32_t row = 0; row < job.height(); ++row)
-        for (uint32_t x = 0; x < job.width(); ++x) toBytes(shader.backdropAt({x, row, 0}), image.pixel(x, row));
+        for (uint32_t x = 0; x < job.width(); ++x)
+            toBytes(shader.backdropAt({x, row, 0}), image.pixel(x, row));
 
     const uint32_t top = job.box_top(), bottom = job.box_bottom();
     const uint32_t left = job.box_left(), right = job.box_right();
@@ -94,7 +98,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     const uint32_t progressRows = supersampling && !everyPixel ? 2 * rows : rows;
     auto rowFinished = [&] {
         uint32_t done = ++rowsDone;
-        if (options.progress && (done == progressRows || done % std::max(1u, progressRows / 200) == 0))
+        if (options.progress &&
+            (done == progressRows || done % std::max(1u, progressRows / 200) == 0))
             options.progress(double(done) / progressRows);
     };
     tbb::enumerable_thread_specific<RayCounts> counts;
@@ -102,13 +107,14 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
                                               : tbb::task_arena::automatic);
     auto forRows = [&](auto&& body) {
         arena.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<uint32_t>(top, bottom + 1, 1), [&](const auto& range) {
-                RayCounts& local = counts.local();
-                for (uint32_t row = range.begin(); row != range.end(); ++row) {
-                    body(row, local);
-                    rowFinished();
-                }
-            });
+            tbb::parallel_for(tbb::blocked_range<uint32_t>(top, bottom + 1, 1),
+                              [&](const auto& range) {
+                                  RayCounts& local = counts.local();
+                                  for (uint32_t row = range.begin(); row != range.end(); ++row) {
+                                      body(row, local);
+                                      rowFinished();
+                                  }
+                              });
         });
     };
 
@@ -116,14 +122,19 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     // samples, each with everything (the camera too) where its actors have it then.
     auto overTime = [&](uint32_t x, uint32_t row, uint32_t s, ScenePose& scratch, RayCounts& local,
                         auto&& makeRay) -> glm::dvec3 {
-        if (!blur) return glm::dvec3(shader.primary(makeRay(staticCamera), {x, row, s}, local, &staticPose));
+        if (!blur)
+            return glm::dvec3(
+                shader.primary(makeRay(staticCamera), {x, row, s}, local, &staticPose));
         glm::dvec3 sum(0.0);
         for (uint32_t k = 0; k < timeSamples; ++k) {
-            double slot = jitter ? (k + random01(options.seed, x, row, s * 64 + k, 0, SampleUse::Time)) / timeSamples
-                                 : double(k) / (timeSamples - 1);
+            double slot =
+                jitter ? (k + random01(options.seed, x, row, s * 64 + k, 0, SampleUse::Time)) /
+                             timeSamples
+                       : double(k) / (timeSamples - 1);
             shader.poseAt(timeFrom + slot * (timeTo - timeFrom), scratch);
             Camera moved = cameraAt(scratch);
-            sum += glm::dvec3(shader.primary(makeRay(moved), {x, row, s * timeSamples + k}, local, &scratch));
+            sum += glm::dvec3(
+                shader.primary(makeRay(moved), {x, row, s * timeSamples + k}, local, &scratch));
         }
         return sum / double(timeSamples);
     };
@@ -134,7 +145,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
             ScenePose& scratch = scratchPoses.local();
             for (uint32_t x = left; x <= right; ++x) {
                 double cy = double(job.height()) - 1.0 - row;
-                glm::dvec3 c = overTime(x, row, 0, scratch, local, [&](const Camera& c) { return c.ray(x, cy); });
+                glm::dvec3 c = overTime(x, row, 0, scratch, local,
+                                        [&](const Camera& c) { return c.ray(x, cy); });
                 toBytes(Color(c), image.pixel(x, row));
             }
         });
@@ -145,7 +157,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     // reads the first pass only, so the choice does not depend on the order of work.
     std::vector<uint8_t> marked(size_t{job.width()} * job.height(), 0);
     auto mark = [&](uint32_t x, uint32_t y) {
-        if (x >= left && x <= right && y >= top && y <= bottom) marked[size_t{y} * job.width() + x] = 1;
+        if (x >= left && x <= right && y >= top && y <= bottom)
+            marked[size_t{y} * job.width() + x] = 1;
     };
     if (supersampling) {
         if (everyPixel) {
@@ -195,11 +208,16 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
                             if (!lens) return c.ray(px, py);
                             // Each sub-ray looks through its own cell of the lens, shuffled so
                             // lens and pixel positions do not correlate.
-                            uint32_t cell = shuffledCell(s, cells, jitter ? options.seed : 0, x, row,
-                                                         SampleUse::LensCell);
-                            float u = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensX) : 0.5f;
-                            float v = jitter ? random01(options.seed, x, row, s, 0, SampleUse::LensY) : 0.5f;
-                            double a = 2.0 * ((cell % n) + u) / n - 1.0, b = 2.0 * ((cell / n) + v) / n - 1.0;
+                            uint32_t cell = shuffledCell(s, cells, jitter ? options.seed : 0, x,
+                                                         row, SampleUse::LensCell);
+                            float u = jitter
+                                          ? random01(options.seed, x, row, s, 0, SampleUse::LensX)
+                                          : 0.5f;
+                            float v = jitter
+                                          ? random01(options.seed, x, row, s, 0, SampleUse::LensY)
+                                          : 0.5f;
+                            double a = 2.0 * ((cell % n) + u) / n - 1.0,
+                                   b = 2.0 * ((cell / n) + v) / n - 1.0;
                             return c.lensRay(px, py, a, b, aperture, cam.focal_distance());
                         };
                         sum += weights[s] * overTime(x, row, s, scratch, local, makeRay);

@@ -3,14 +3,14 @@
 // picture is bit-identical for any number of threads.
 #pragma once
 
+#include "image/image.h"
+#include "render/shading.h"
+#include "schema/scene_generated.h"
+
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
-
-#include "image/image.h"
-#include "render/shading.h"
-#include "schema/scene_generated.h"
 
 namespace rs::render {
 

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdint>
-
 #include <glm/vec2.hpp>
 
 namespace rs::render {
@@ -21,7 +20,8 @@ inline uint64_t mixBits(uint64_t z) {
 }
 
 // A uniform number in [0, 1) for this key.
-inline float random01(uint64_t seed, uint32_t x, uint32_t y, uint32_t sample, uint32_t light, SampleUse use) {
+inline float random01(uint64_t seed, uint32_t x, uint32_t y, uint32_t sample, uint32_t light,
+                      SampleUse use) {
     uint64_t h = mixBits(seed + 0x9E3779B97F4A7C15ull);
     h = mixBits(h ^ (uint64_t{x} << 32 | y));
     h = mixBits(h ^ (uint64_t{sample} << 32 | light));
@@ -50,7 +50,8 @@ inline glm::vec2 diskPoint(uint32_t i, uint32_t j, uint32_t n, float u, float v)
 // Which cell of an n×n grid sample `s` of a pixel uses for a second dimension (light or lens):
 // a fixed shuffle keyed by the pixel, so the grid positions of the pixel's sub-rays and their
 // light or lens cells do not line up.
-inline uint32_t shuffledCell(uint32_t s, uint32_t count, uint64_t seed, uint32_t x, uint32_t y, SampleUse use) {
+inline uint32_t shuffledCell(uint32_t s, uint32_t count, uint64_t seed, uint32_t x, uint32_t y,
+                             SampleUse use) {
     // An affine map s ↦ (a·s + b) mod count with a odd and coprime to count is a permutation.
     uint64_t h = mixBits(mixBits(seed ^ (uint64_t{x} << 32 | y)) ^ static_cast<uint64_t>(use));
     uint32_t b = static_cast<uint32_t>(h % count);

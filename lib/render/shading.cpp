@@ -4,21 +4,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
 
 namespace rs::render {
 
 namespace {
 
-constexpr float kEpsilon = 1e-6f;           // RayStorm's engine-wide epsilon
-constexpr int kMaxDepth = 6;                // no secondary rays from a hit at this depth
+constexpr float kEpsilon = 1e-6f;             // RayStorm's engine-wide epsilon
+constexpr int kMaxDepth = 6;                  // no secondary rays from a hit at this depth
 constexpr float kContributionCutoff = 0.002f; // rays that add less than this are not traced
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-bool anyAbove(const Color& c, float limit) { return c.r > limit || c.g > limit || c.b > limit; }
+bool anyAbove(const Color& c, float limit) {
+    return c.r > limit || c.g > limit || c.b > limit;
+}
 
 texture::BrushImageView pictureView(const fb::SceneFile& file, int64_t index) {
     if (index < 0 || !file.pictures()) return {};
@@ -32,10 +33,19 @@ texture::TextureAxes unpack(const fb::Axes& a) {
 
 Surface unpack(const fb::SceneFile& file, const fb::Surface& s) {
     Surface out;
-    out.material = Material{toGlm(*s.ambient()), toGlm(*s.diffuse()), toGlm(*s.specular()),
-                            toGlm(*s.difftrans()), toGlm(*s.spectrans()), toGlm(*s.reflect()),
-                            toGlm(*s.transpar()), s.refexp(), s.transexp(), s.transluc(),
-                            s.refrindex(), s.foglen(), s.bright()};
+    out.material = Material{toGlm(*s.ambient()),
+                            toGlm(*s.diffuse()),
+                            toGlm(*s.specular()),
+                            toGlm(*s.difftrans()),
+                            toGlm(*s.spectrans()),
+                            toGlm(*s.reflect()),
+                            toGlm(*s.transpar()),
+                            s.refexp(),
+                            s.transexp(),
+                            s.transluc(),
+                            s.refrindex(),
+                            s.foglen(),
+                            s.bright()};
     if (s.brushes())
         for (const fb::Brush* b : *s.brushes()) {
             texture::Brush m;
@@ -47,8 +57,10 @@ Surface unpack(const fb::SceneFile& file, const fb::Surface& s) {
         }
     if (s.textures())
         for (const fb::Texture* t : *s.textures()) {
-            SurfaceTexture st{static_cast<texture::Kind>(t->kind()), {}, unpack(*t->axes()), t->actor()};
-            for (int k = 0; k < texture::kParameterSlots; ++k) st.parameters[k] = t->parameters()->Get(k);
+            SurfaceTexture st{
+                static_cast<texture::Kind>(t->kind()), {}, unpack(*t->axes()), t->actor()};
+            for (int k = 0; k < texture::kParameterSlots; ++k)
+                st.parameters[k] = t->parameters()->Get(k);
             out.textures.push_back(st);
         }
     return out;
@@ -106,10 +118,12 @@ Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job&
     // A surface blocks light for certain unless it is transparent or a brush or texture could
     // make it so somewhere.
     for (const Surface& s : surfaces_) {
-        bool filterBrush = std::any_of(s.brushes.begin(), s.brushes.end(), [](const SurfaceBrush& b) {
-            return b.mapping.type == texture::BrushType::Filter;
-        });
-        bool opaque = !anyAbove(s.material.transpar, kEpsilon) && !filterBrush && s.textures.empty();
+        bool filterBrush =
+            std::any_of(s.brushes.begin(), s.brushes.end(), [](const SurfaceBrush& b) {
+                return b.mapping.type == texture::BrushType::Filter;
+            });
+        bool opaque =
+            !anyAbove(s.material.transpar, kEpsilon) && !filterBrush && s.textures.empty();
         opaque_.push_back(opaque ? 1 : 0);
         anyTransparent_ = anyTransparent_ || !opaque;
     }
@@ -122,21 +136,27 @@ Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job&
                 std::vector<Key> out;
                 if (keys)
                     for (const fb::Keyframe* k : *keys)
-                        out.push_back({k->from(), k->to(), glm::dvec3(toGlm(k->value())), k->spline()});
+                        out.push_back(
+                            {k->from(), k->to(), glm::dvec3(toGlm(k->value())), k->spline()});
                 return out;
             };
             actors_.push_back({track(a->position()), track(a->alignment()), track(a->size())});
         }
     const fb::World& w = *job.world();
-    world_ = World{toGlm(*w.background()), toGlm(*w.ambient()), w.fog_length(), w.fog_height(),
-                   toGlm(*w.fog_color()), pictureView(file, w.backdrop()),
+    world_ = World{toGlm(*w.background()),
+                   toGlm(*w.ambient()),
+                   w.fog_length(),
+                   w.fog_height(),
+                   toGlm(*w.fog_color()),
+                   pictureView(file, w.backdrop()),
                    pictureView(file, w.reflection_map())};
 }
 
-Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts, const ScenePose* pose) const {
+Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts,
+                      const ScenePose* pose) const {
     ++counts.primary;
-    return trace(ray, Path{1, Color(1.0f), false, pixel, pose}, PrimitiveId{}, RayKind::Primary, counts,
-                 nullptr);
+    return trace(ray, Path{1, Color(1.0f), false, pixel, pose}, PrimitiveId{}, RayKind::Primary,
+                 counts, nullptr);
 }
 
 void Shader::poseAt(double t, ScenePose& pose) const {
@@ -160,8 +180,10 @@ Light Shader::lightAt(const Light& light, const ScenePose* pose) const {
         l.direction = a->rotation * light.direction;
         l.size = light.size * a->scale.x; // as the original: the radius follows size.x
     }
-    if (const ActorPose* a = pose->of(light.lookActor)) l.lookpoint = a->toWorld(light.lookpoint);
-    else if (const ActorPose* a = pose->of(light.actor)) l.lookpoint = a->toWorld(light.lookpoint);
+    if (const ActorPose* a = pose->of(light.lookActor))
+        l.lookpoint = a->toWorld(light.lookpoint);
+    else if (const ActorPose* a = pose->of(light.actor))
+        l.lookpoint = a->toWorld(light.lookpoint);
     glm::vec3 axis = l.lookpoint - l.position;
     float len = glm::length(axis);
     if (len > 0.0f) l.spotAxis = axis / len;
@@ -172,7 +194,8 @@ Color Shader::backdropAt(PixelPosition pixel) const {
     const texture::BrushImageView& b = world_.backdrop;
     if (!b.pixels) return Color(0.0f);
     texture::PixelPosition at{static_cast<unsigned>(uint64_t{pixel.column} * b.width / width_),
-                              static_cast<unsigned>(uint64_t{pixel.row} * b.height / height_), 0.0, 0.0};
+                              static_cast<unsigned>(uint64_t{pixel.row} * b.height / height_), 0.0,
+                              0.0};
     return texture::sampleBrush(b, at, false);
 }
 
@@ -214,9 +237,12 @@ Material Shader::materialAt(uint32_t surface, const glm::vec3& point, glm::vec3&
         patch.normal = a->normalToWorld(patch.normal);
     };
     for (const SurfaceBrush& b : s.brushes)
-        inFrameOf(b.actor, [&](const glm::vec3& p) { texture::applyBrush(b.mapping, b.image, p, patch); });
+        inFrameOf(b.actor,
+                  [&](const glm::vec3& p) { texture::applyBrush(b.mapping, b.image, p, patch); });
     for (const SurfaceTexture& t : s.textures)
-        inFrameOf(t.actor, [&](const glm::vec3& p) { texture::apply(t.kind, t.parameters, t.axes, p, patch); });
+        inFrameOf(t.actor, [&](const glm::vec3& p) {
+            texture::apply(t.kind, t.parameters, t.axes, p, patch);
+        });
     m.diffuse = patch.diffuse, m.reflect = patch.reflect, m.transpar = patch.transpar;
     m.specular = patch.specular, m.difftrans = patch.difftrans;
     normal = patch.normal;
@@ -232,7 +258,9 @@ Color Shader::fogHit(const Ray& ray, float distance, const Color& c) const {
     return f * c + (1.0f - f) * world_.fogColor;
 }
 
-Color Shader::fogMiss(const Ray& ray, const Color& c) const { return fogHit(ray, kInfinity, c); }
+Color Shader::fogMiss(const Ray& ray, const Color& c) const {
+    return fogHit(ray, kInfinity, c);
+}
 
 Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
                     RayCounts& counts, float* distance) const {
@@ -242,8 +270,8 @@ Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKi
         // Primary and refracted rays see the backdrop behind the pixel, undistorted, as the
         // original did; reflections see the reflection map.
         Color behind = kind == RayKind::Reflected ? environment(ray.direction)
-                       : world_.backdrop.pixels ? backdropAt(path.pixel)
-                                                : world_.background;
+                       : world_.backdrop.pixels   ? backdropAt(path.pixel)
+                                                  : world_.background;
         return fogMiss(ray, behind);
     }
     if (distance) *distance = hit.t;
@@ -251,19 +279,22 @@ Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKi
 }
 
 Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
-                          PrimitiveId exclude, Color light, RayCounts& counts, const ScenePose* pose) const {
+                          PrimitiveId exclude, Color light, RayCounts& counts,
+                          const ScenePose* pose) const {
     Ray ray{from, toLight};
     float tMin = 0.0f;
     // Any opaque blocker ends it, and the octree can stop at the first one it meets.
     ++counts.shadow;
-    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose)) return Color(0.0f);
+    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose))
+        return Color(0.0f);
     if (!anyTransparent_) return light;
     // Each transparent surface on the way filters the light (a transparent sphere filters
     // it twice, once per crossing).
     while (true) {
         ++counts.shadow;
         Hit hit;
-        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace, pose)) return light;
+        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace, pose))
+            return light;
         SurfacePoint sp = geometry_.surfacePoint(ray, hit, pose);
         glm::vec3 normal = sp.shadingNormal; // only textures that bend it look at it here
         const Color filter = materialAt(sp.surface, sp.position, normal, pose).transpar;
@@ -299,11 +330,16 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
             uint32_t n = side, cell = k;
             if (ls.referenceSide > 0) {
                 n = ls.referenceSide;
-                cell = shuffledCell(pixel.sample, n * n, ls.seed, pixel.column, pixel.row, SampleUse::LightCell);
+                cell = shuffledCell(pixel.sample, n * n, ls.seed, pixel.column, pixel.row,
+                                    SampleUse::LightCell);
             }
             bool jitter = ls.jitter || ls.referenceSide > 0;
-            float a = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k, lightIndex, SampleUse::LightX) : 0.5f;
-            float b = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k, lightIndex, SampleUse::LightY) : 0.5f;
+            float a = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k,
+                                        lightIndex, SampleUse::LightX)
+                             : 0.5f;
+            float b = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k,
+                                        lightIndex, SampleUse::LightY)
+                             : 0.5f;
             glm::vec2 q = diskPoint(cell % n, cell / n, n, a, b);
             position += light.size * (q.x * u + q.y * v);
         }
@@ -371,7 +407,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
             if (glm::dot(t, light.direction) <= 0.0f) continue;
         }
         bool shadowed = light.shadow && !quick_ && !s.bright;
-        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path, counts);
+        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path,
+                           counts);
         if (!anyAbove(lc, kEpsilon)) continue;
 
         float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
@@ -413,7 +450,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
                 Ray refracted{h + offset * side, dir};
                 ++counts.refracted;
                 float lambda;
-                Color ct = trace(refracted, Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
+                Color ct = trace(refracted,
+                                 Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
                                  PrimitiveId{}, RayKind::Refracted, counts, &lambda);
                 if (lambda < kInfinity && s.foglen > kEpsilon) {
                     float f = std::pow(0.5f, lambda / s.foglen);
@@ -431,7 +469,8 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         if (anyAbove(next, kContributionCutoff)) {
             ++counts.reflected;
             Ray reflected{h + offset * g, r};
-            c += s.reflect * trace(reflected, Path{path.depth + 1, next, path.inside, path.pixel, path.pose},
+            c += s.reflect * trace(reflected,
+                                   Path{path.depth + 1, next, path.inside, path.pixel, path.pose},
                                    hit.primitive, RayKind::Reflected, counts, nullptr);
         }
     }

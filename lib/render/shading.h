@@ -3,15 +3,14 @@
 // refraction with object fog, global fog, BRIGHT surfaces and QUICK mode.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include <glm/vec3.hpp>
-
 #include "math/keyframes.h"
 #include "render/geometry.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
+
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <vector>
 
 namespace rs::render {
 
@@ -82,8 +81,8 @@ struct ActorTracks {
 
 // How the shader samples area lights.
 struct LightSampling {
-    uint32_t side = 1;       // DISTRIB SOFTSHADOW: side×side shadow rays per light
-    bool jitter = false;     // RANDJIT: a random point in each cell instead of its centre
+    uint32_t side = 1;   // DISTRIB SOFTSHADOW: side×side shadow rays per light
+    bool jitter = false; // RANDJIT: a random point in each cell instead of its centre
     uint64_t seed = 0;
     // Reference renders: one shadow ray per light and primary sample, in a shuffled cell of a
     // referenceSide×referenceSide grid, jittered. 0 = off.
@@ -140,12 +139,13 @@ class Shader {
     // The light that reaches `from` from a light at distance `distance` along `toLight`,
     // filtered by every transparent surface in between; zero when something opaque blocks it.
     Color transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
-                      PrimitiveId exclude, Color light, RayCounts& counts, const ScenePose* pose) const;
+                      PrimitiveId exclude, Color light, RayCounts& counts,
+                      const ScenePose* pose) const;
     // The light's colour reaching `h`, averaged over its area's samples: fall-off, then
     // shadows (when the light casts them here) towards each sample point.
-    Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h, const glm::vec3& g,
-                        const glm::vec3& t, Color colour, bool shadowed, float offset,
-                        PrimitiveId self, const Path& path, RayCounts& counts) const;
+    Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
+                        const glm::vec3& g, const glm::vec3& t, Color colour, bool shadowed,
+                        float offset, PrimitiveId self, const Path& path, RayCounts& counts) const;
     // A light as it stands in `pose`.
     Light lightAt(const Light& light, const ScenePose* pose) const;
     Color fogHit(const Ray& ray, float distance, const Color& c) const;

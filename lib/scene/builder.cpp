@@ -1,20 +1,19 @@
 #include "scene/builder.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <filesystem>
-#include <functional>
-#include <variant>
-
-#include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
-
 #include "base/error_codes.h"
 #include "image/image.h"
 #include "import/import.h"
 #include "scene/search.h"
 #include "script/readargs.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <variant>
 
 namespace rs::scene {
 
@@ -132,8 +131,7 @@ struct CommandTable {
         std::string name = c.text(arg);
         auto it = b.surfaceNames_.find(name);
         if (it == b.surfaceNames_.end())
-            fail("surface " + quote(name) + " is not defined", err::kSurfaceUndefined,
-                 c.item(arg));
+            fail("surface " + quote(name) + " is not defined", err::kSurfaceUndefined, c.item(arg));
         return it->second;
     }
 
@@ -143,7 +141,8 @@ struct CommandTable {
         std::string name = c.text(arg);
         auto it = b.actorNames_.find(name);
         if (it == b.actorNames_.end())
-            fail("actor " + quote(name) + " is not defined (give NEWACTOR first)", err::kActorUndefined, c.item(arg));
+            fail("actor " + quote(name) + " is not defined (give NEWACTOR first)",
+                 err::kActorUndefined, c.item(arg));
         return it->second;
     }
 
@@ -158,20 +157,27 @@ struct CommandTable {
     }
 
     // POSITION, ALIGNMENT and SIZE: a key for the current actor's track.
-    static Reply keyframe(B& b, const C& c, std::vector<Keyframe> Actor::*track, std::string_view valueArg) {
+    static Reply keyframe(B& b, const C& c, std::vector<Keyframe> Actor::*track,
+                          std::string_view valueArg) {
         if (!b.currentActor_)
-            fail("no actor defined: give NEWACTOR before " + std::string(valueArg) + " keys", err::kActorUndefined);
+            fail("no actor defined: give NEWACTOR before " + std::string(valueArg) + " keys",
+                 err::kActorUndefined);
         Keyframe k;
         k.from = c.real("FROM", 0.0f);
         k.to = c.real("TO", 0.0f);
-        if (k.from < 0 || k.to < 0) fail("FROM and TO must not be negative", err::kTimeInterval, c.item(k.from < 0 ? "FROM" : "TO"));
+        if (k.from < 0 || k.to < 0)
+            fail("FROM and TO must not be negative", err::kTimeInterval,
+                 c.item(k.from < 0 ? "FROM" : "TO"));
         if (k.from > k.to) fail("FROM is later than TO", err::kTimeInterval, c.item("FROM"));
-        k.value = std::string(valueArg) == "SIZE" ? axisSize(c, valueArg, glm::vec3(1.0f)) : c.vector(valueArg, {});
+        k.value = std::string(valueArg) == "SIZE" ? axisSize(c, valueArg, glm::vec3(1.0f))
+                                                  : c.vector(valueArg, {});
         if (c.has("TYPE")) {
             std::string type = upper(c.text("TYPE"));
-            if (type == "SPLINE") k.spline = true;
+            if (type == "SPLINE")
+                k.spline = true;
             else if (type != "LINEAR")
-                fail("unknown interpolation " + quote(c.text("TYPE")) + " (LINEAR or SPLINE)", err::kInterpolation, c.item("TYPE"));
+                fail("unknown interpolation " + quote(c.text("TYPE")) + " (LINEAR or SPLINE)",
+                     err::kInterpolation, c.item("TYPE"));
         }
         (b.scene_.actors[*b.currentActor_].*track).push_back(k);
         b.sceneChanged_ = true;
@@ -186,7 +192,8 @@ struct CommandTable {
         if (auto it = b.picturesByPath_.find(key); it != b.picturesByPath_.end()) return it->second;
         auto image = readImage(path);
         if (!image) fail(image.error().message, err::kPictureRead, c.item(arg));
-        b.program_.pictures.push_back({path, image->width, image->height, image->channels, std::move(image->pixels)});
+        b.program_.pictures.push_back(
+            {path, image->width, image->height, image->channels, std::move(image->pixels)});
         uint32_t index = static_cast<uint32_t>(b.program_.pictures.size() - 1);
         b.picturesByPath_[key] = index;
         b.noteDependency(path);
@@ -196,7 +203,8 @@ struct CommandTable {
     static std::string triedPlaces(const std::string& name, const std::string& scriptDir,
                                    const std::vector<std::string>& pathList) {
         std::string tried;
-        for (const std::string& p : searchCandidates(name, scriptDir, pathList)) tried += (tried.empty() ? "" : ", ") + p;
+        for (const std::string& p : searchCandidates(name, scriptDir, pathList))
+            tried += (tried.empty() ? "" : ", ") + p;
         return tried;
     }
 
@@ -220,18 +228,18 @@ struct CommandTable {
         return readPicture(b, c, *path, "NAME");
     }
 
-
     // The surface an imported surface becomes: its attributes, its textures (built in, by
     // name) and its brushes (read from the brush path).
-    static Surface importedSurface(B& b, const C& c, const std::string& object, const import::Surface& in,
-                                   std::optional<uint32_t> actor) {
+    static Surface importedSurface(B& b, const C& c, const std::string& object,
+                                   const import::Surface& in, std::optional<uint32_t> actor) {
         Surface s;
         s.name = object + ":" + in.name;
         const import::SurfaceAttributes& a = in.attributes;
         s.ambient = a.ambient, s.diffuse = a.diffuse, s.specular = a.specular;
         s.difftrans = a.difftrans, s.spectrans = a.spectrans, s.reflect = a.reflect;
         s.transpar = a.transpar, s.refexp = a.refexp, s.transexp = a.transexp;
-        s.transluc = a.transluc, s.refrindex = a.refrindex, s.foglen = a.foglen, s.bright = a.bright;
+        s.transluc = a.transluc, s.refrindex = a.refrindex, s.foglen = a.foglen,
+        s.bright = a.bright;
         for (const import::BrushRef& br : in.brushes) {
             if (br.type == import::BrushType::Reflection) {
                 c.warn("'" + in.name + "' has an Imagine reflection brush (" + br.file +
@@ -241,7 +249,8 @@ struct CommandTable {
             }
             auto picture = objectPicture(b, c, br.file);
             if (!picture)
-                fail("brush " + quote(br.file) + " of " + quote(in.name) + " not found on the brush path",
+                fail("brush " + quote(br.file) + " of " + quote(in.name) +
+                         " not found on the brush path",
                      err::kBrushOpen, c.item("NAME"));
             Brush brush;
             brush.picture = *picture;
@@ -264,7 +273,8 @@ struct CommandTable {
             tex.axes = {t.pos, t.xAxis, t.yAxis, t.zAxis, t.size};
             tex.actor = actor;
             if (tex.axes.size.x == 0 || tex.axes.size.y == 0 || tex.axes.size.z == 0)
-                fail("texture " + quote(t.file) + " of " + quote(in.name) + " has a zero axis length",
+                fail("texture " + quote(t.file) + " of " + quote(in.name) +
+                         " has a zero axis length",
                      err::kObjectRead, c.item("NAME"));
             s.textures.push_back(tex);
         }
@@ -287,7 +297,9 @@ struct CommandTable {
                      triedPlaces(name, b.options_.scriptDirectory, b.objectPath_) + ")",
                  err::kObjectOpen, c.item("NAME"));
         auto object = import::importObjectFile(*path, placement);
-        if (!object) fail(object.error().message, object.error().code ? object.error().code : err::kObjectRead, c.item("NAME"));
+        if (!object)
+            fail(object.error().message,
+                 object.error().code ? object.error().code : err::kObjectRead, c.item("NAME"));
         b.noteDependency(*path);
         for (const std::string& w : object->warnings) c.warn(w, 0);
 
@@ -302,7 +314,8 @@ struct CommandTable {
             surfaceOf.push_back(static_cast<uint32_t>(b.scene_.surfaces.size() - 1));
         }
         auto surface = [&](uint32_t i) {
-            if (i >= surfaceOf.size()) fail("object names a surface it does not define", err::kObjectRead, c.item("NAME"));
+            if (i >= surfaceOf.size())
+                fail("object names a surface it does not define", err::kObjectRead, c.item("NAME"));
             return surfaceOf[i];
         };
 
@@ -325,10 +338,11 @@ struct CommandTable {
             dropped += m.degenerateDropped;
         }
         if (dropped > 0)
-            c.warn(std::to_string(dropped) + " degenerate triangle" + (dropped == 1 ? "" : "s") + " of " +
-                       quote(name) + " dropped (points repeated or on one line)",
+            c.warn(std::to_string(dropped) + " degenerate triangle" + (dropped == 1 ? "" : "s") +
+                       " of " + quote(name) + " dropped (points repeated or on one line)",
                    err::kTriangle);
-        for (const import::Sphere& sp : object->spheres) g.spheres.push_back({sp.center, sp.radius, surface(sp.surface)});
+        for (const import::Sphere& sp : object->spheres)
+            g.spheres.push_back({sp.center, sp.radius, surface(sp.surface)});
         for (const import::Plane& p : object->planes)
             b.scene_.planes.push_back({p.point, p.normal, surface(p.surface), actor});
         // An NFF scene's lights come with it. NFF gives them all the same brightness; as the
@@ -405,16 +419,19 @@ struct CommandTable {
             t.push_back({name, templ, fn, parseTemplate(templ)});
         };
         auto notYet = [&](const char* name, const char* templ, const char* what) {
-            add(name, templ, [w = std::string(what)](B&, const C&) -> Reply { return unsupported(w); });
+            add(name, templ,
+                [w = std::string(what)](B&, const C&) -> Reply { return unsupported(w); });
         };
 
         add("SETSCREEN", "RESX/N/A,RESY/N/A,COLORS/N", [](B& b, const C& c) -> Reply {
             int64_t x = c.integer("RESX", 0), y = c.integer("RESY", 0);
             constexpr int64_t kMax = 32768;
             if (x < 1 || x > kMax)
-                fail("RESX must be 1.." + std::to_string(kMax), err::kScreenResolution, c.item("RESX"));
+                fail("RESX must be 1.." + std::to_string(kMax), err::kScreenResolution,
+                     c.item("RESX"));
             if (y < 1 || y > kMax)
-                fail("RESY must be 1.." + std::to_string(kMax), err::kScreenResolution, c.item("RESY"));
+                fail("RESY must be 1.." + std::to_string(kMax), err::kScreenResolution,
+                     c.item("RESY"));
             c.integer("COLORS", 0); // accepted and ignored, as in the original
             b.settings_.width = static_cast<uint32_t>(x);
             b.settings_.height = static_cast<uint32_t>(y);
@@ -434,7 +451,8 @@ struct CommandTable {
                 for (const char* fov : {"FX", "FY"}) {
                     float v = fov[1] == 'X' ? cam.fovX : cam.fovY;
                     if (!(v > 0 && v < 180))
-                        fail(std::string(fov) + " must be between 0 and 180 degrees", 0, c.item(fov));
+                        fail(std::string(fov) + " must be between 0 and 180 degrees", 0,
+                             c.item(fov));
                 }
                 if (cam.focalDistance <= 0)
                     fail("FOCALDIST must be positive", 0, c.item("FOCALDIST"));
@@ -458,9 +476,11 @@ struct CommandTable {
                 if (n.fogLength < 0) fail("FOGLEN must not be negative", 0, c.item("FOGLEN"));
                 n.fogHeight = c.real("FOGHEIGHT", n.fogHeight);
                 n.fogColor = c.color("FOGCOLOR", n.fogColor);
-                if (c.has("BACKDROP")) n.backdrop = loadPicture(b, c, "BACKDROP", err::kPictureOpen);
+                if (c.has("BACKDROP"))
+                    n.backdrop = loadPicture(b, c, "BACKDROP", err::kPictureOpen);
                 // Read at once, as the original did (so BRUSHPATH must come first).
-                if (c.has("REFLMAP")) n.reflectionMap = loadPicture(b, c, "REFLMAP", err::kPictureOpen);
+                if (c.has("REFLMAP"))
+                    n.reflectionMap = loadPicture(b, c, "REFLMAP", err::kPictureOpen);
                 w = n;
                 return {};
             });
@@ -478,7 +498,8 @@ struct CommandTable {
         add("DISTRIB", "SAMPLES/N,SOFTSHADOW/N", [](B& b, const C& c) -> Reply {
             int64_t s = c.integer("SAMPLES", 1), ss = c.integer("SOFTSHADOW", 1);
             if (s < 1 || s > 8) fail("SAMPLES must be 1..8", err::kDistrib, c.item("SAMPLES"));
-            if (ss < 1 || ss > 8) fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
+            if (ss < 1 || ss > 8)
+                fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
             b.settings_.distribSamples = static_cast<uint32_t>(s);
             b.settings_.distribSoftShadow = static_cast<uint32_t>(ss);
             return {};
@@ -490,7 +511,8 @@ struct CommandTable {
                 if (depth < 0 || depth > 10)
                     fail("DEPTH must be 0..10", err::kOctreeDepth, c.item("DEPTH"));
                 int64_t minObjects = c.integer("MINOBJECTS", b.minObjects_);
-                if (minObjects < 0) fail("MINOBJECTS must not be negative", 0, c.item("MINOBJECTS"));
+                if (minObjects < 0)
+                    fail("MINOBJECTS must not be negative", 0, c.item("MINOBJECTS"));
                 float hyperstep = c.real("HYPERSTEP", b.hyperstep_);
                 if (hyperstep <= 0) fail("HYPERSTEP must be positive", 0, c.item("HYPERSTEP"));
                 Job job = b.settings_;
@@ -498,7 +520,8 @@ struct CommandTable {
                 job.timeTo = c.real("TO", 0.0f);
                 if (job.timeFrom > job.timeTo)
                     fail("FROM is later than TO", err::kTimeInterval, c.item("FROM"));
-                if (job.timeFrom < 0) fail("FROM must not be negative", err::kTimeInterval, c.item("FROM"));
+                if (job.timeFrom < 0)
+                    fail("FROM must not be negative", err::kTimeInterval, c.item("FROM"));
                 int64_t w = job.width, h = job.height;
                 int64_t left = std::clamp<int64_t>(c.integer("LEFT", 0), 0, w - 1);
                 int64_t top = std::clamp<int64_t>(c.integer("TOP", 0), 0, h - 1);
@@ -507,7 +530,8 @@ struct CommandTable {
                 if (left > right) fail("LEFT is right of RIGHT", err::kRegion, c.item("LEFT"));
                 if (top > bottom) fail("TOP is below BOTTOM", err::kRegion, c.item("TOP"));
                 job.left = static_cast<uint32_t>(left), job.top = static_cast<uint32_t>(top);
-                job.right = static_cast<uint32_t>(right), job.bottom = static_cast<uint32_t>(bottom);
+                job.right = static_cast<uint32_t>(right),
+                job.bottom = static_cast<uint32_t>(bottom);
                 job.quick = c.flag("QUICK");
                 // DEPTH, MINOBJECTS and HYPERSTEP persist to later renders (spec 1.3).
                 b.octreeDepth_ = static_cast<uint32_t>(depth);
@@ -522,7 +546,8 @@ struct CommandTable {
                 return {};
             });
         add("SAVEPIC", "NAME/A,FORMAT", [](B& b, const C& c) -> Reply {
-            if (!b.lastJob_) fail("no picture rendered: SAVEPIC needs a STARTRENDER first", err::kNoPicture);
+            if (!b.lastJob_)
+                fail("no picture rendered: SAVEPIC needs a STARTRENDER first", err::kNoPicture);
             Output out;
             out.name = c.text("NAME");
             if (out.name.empty()) fail("NAME must not be empty", 0, c.item("NAME"));
@@ -561,7 +586,8 @@ struct CommandTable {
             int64_t n = c.integer("ERRNUM", 0);
             auto text = errorText(static_cast<int>(n));
             if (!text || n < 0 || n > 1000)
-                fail("there is no RayStorm error " + std::to_string(n), err::kErrorNumber, c.item("ERRNUM"));
+                fail("there is no RayStorm error " + std::to_string(n), err::kErrorNumber,
+                     c.item("ERRNUM"));
             return Reply{0, std::string(*text), false};
         });
         add("QUIT", "", [](B& b, const C&) -> Reply {
@@ -571,7 +597,8 @@ struct CommandTable {
         add("WINTOFRONT", "", [](B&, const C&) -> Reply { return {}; });
 
         add("POINTLIGHT",
-            "POS/A,COLOR,SIZE,SHADOW/S,ACTOR,FALLOFF,NOSTAR/S,NOFLARES/S,SHADOWMAP/S,SHADOWMAPSIZE/N",
+            "POS/A,COLOR,SIZE,SHADOW/S,ACTOR,FALLOFF,NOSTAR/S,NOFLARES/S,SHADOWMAP/S,SHADOWMAPSIZE/"
+            "N",
             [](B& b, const C& c) -> Reply {
                 Light l;
                 commonLight(b, c, l);
@@ -610,7 +637,8 @@ struct CommandTable {
                 l.kind = LightKind::Directional;
                 commonLight(b, c, l);
                 l.direction = c.vector("DIR", l.direction);
-                if (glm::length(l.direction) <= 0) fail("DIR must not be zero", err::kVector, c.item("DIR"));
+                if (glm::length(l.direction) <= 0)
+                    fail("DIR must not be zero", err::kVector, c.item("DIR"));
                 b.scene_.lights.push_back(l);
                 b.sceneChanged_ = true;
                 return {};
@@ -632,18 +660,30 @@ struct CommandTable {
             b.sceneChanged_ = true;
             return {};
         });
-        add("AMBIENT", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::ambient); });
-        add("DIFFUSE", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::diffuse); });
-        add("SPECULAR", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::specular); });
-        add("DIFFTRANS", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::difftrans); });
-        add("SPECTRANS", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::spectrans); });
-        add("REFLECT", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::reflect); });
-        add("TRANSPAR", "COLOR/A", [](B& b, const C& c) { return colorAttribute(b, c, &Surface::transpar); });
-        add("REFEXP", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refexp, false); });
-        add("TRANSEXP", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transexp, false); });
-        add("TRANSLUC", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transluc, false); });
-        add("REFRINDEX", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refrindex, true); });
-        add("FOGLEN", "VALUE/A", [](B& b, const C& c) { return valueAttribute(b, c, &Surface::foglen, false); });
+        add("AMBIENT", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::ambient); });
+        add("DIFFUSE", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::diffuse); });
+        add("SPECULAR", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::specular); });
+        add("DIFFTRANS", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::difftrans); });
+        add("SPECTRANS", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::spectrans); });
+        add("REFLECT", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::reflect); });
+        add("TRANSPAR", "COLOR/A",
+            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::transpar); });
+        add("REFEXP", "VALUE/A",
+            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refexp, false); });
+        add("TRANSEXP", "VALUE/A",
+            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transexp, false); });
+        add("TRANSLUC", "VALUE/A",
+            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transluc, false); });
+        add("REFRINDEX", "VALUE/A",
+            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refrindex, true); });
+        add("FOGLEN", "VALUE/A",
+            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::foglen, false); });
         add("IMTEXTURE",
             "NAME/A,POS,ALIGN,SIZE,P1,P2,P3,P4,P5,P6,P7,P8,P9,P10,P11,P12,P13,P14,P15,P16,ACTOR",
             [](B& b, const C& c) -> Reply {
@@ -699,8 +739,8 @@ struct CommandTable {
                 brush.actor = actorIndex(b, c, "ACTOR");
                 brush.mapping.type = *type;
                 brush.mapping.wrap = *wrap;
-                brush.mapping.axes = texture::axesFromAlign(c.vector("POS", {}), c.vector("ALIGN", {}),
-                                                            axisSize(c, "SIZE", {}));
+                brush.mapping.axes = texture::axesFromAlign(
+                    c.vector("POS", {}), c.vector("ALIGN", {}), axisSize(c, "SIZE", {}));
                 brush.mapping.repeat = c.flag("REPEAT");
                 brush.mapping.mirror = c.flag("MIRROR");
                 brush.mapping.soft = c.flag("SOFT");
@@ -711,18 +751,19 @@ struct CommandTable {
                 return {};
             });
 
-        add("SPHERE", "SURF/A,POS/A,RADIUS/A,ACTOR,FUZZY,INVERTED/S", [](B& b, const C& c) -> Reply {
-            Sphere s;
-            s.surface = surfaceIndex(b, c, "SURF");
-            s.center = c.vector("POS", s.center);
-            s.radius = c.real("RADIUS", 1);
-            if (!(s.radius > 0)) fail("RADIUS must be positive", 0, c.item("RADIUS"));
-            auto actor = actorIndex(b, c, "ACTOR");
-            if (c.real("FUZZY", 0) != 0) c.unsupportedIfGiven("FUZZY", "hypertextures");
-            groupFor(b, actor).spheres.push_back(s);
-            b.sceneChanged_ = true;
-            return {};
-        });
+        add("SPHERE", "SURF/A,POS/A,RADIUS/A,ACTOR,FUZZY,INVERTED/S",
+            [](B& b, const C& c) -> Reply {
+                Sphere s;
+                s.surface = surfaceIndex(b, c, "SURF");
+                s.center = c.vector("POS", s.center);
+                s.radius = c.real("RADIUS", 1);
+                if (!(s.radius > 0)) fail("RADIUS must be positive", 0, c.item("RADIUS"));
+                auto actor = actorIndex(b, c, "ACTOR");
+                if (c.real("FUZZY", 0) != 0) c.unsupportedIfGiven("FUZZY", "hypertextures");
+                groupFor(b, actor).spheres.push_back(s);
+                b.sceneChanged_ = true;
+                return {};
+            });
         add("PLANE", "SURF/A,POS,NORM,ACTOR", [](B& b, const C& c) -> Reply {
             Plane p;
             p.surface = surfaceIndex(b, c, "SURF");
@@ -747,7 +788,8 @@ struct CommandTable {
             auto actor = actorIndex(b, c, "ACTOR");
             for (int k = 0; normals == 3 && k < 3; ++k) {
                 const char* name = k == 0 ? "N1" : k == 1 ? "N2" : "N3";
-                if (glm::length(n[k]) <= 0) fail(std::string(name) + " must not be zero", err::kVector, c.item(name));
+                if (glm::length(n[k]) <= 0)
+                    fail(std::string(name) + " must not be zero", err::kVector, c.item(name));
                 n[k] = glm::normalize(n[k]);
             }
             glm::dvec3 e1 = glm::dvec3(p[1]) - glm::dvec3(p[0]);
@@ -775,11 +817,13 @@ struct CommandTable {
             return {};
         });
         notYet("BOX", "SURF/A,POS/A,LOWBOUNDS,HIGHBOUNDS,ALIGN,ACTOR,INVERTED/S", "boxes");
-        notYet("CYLINDER", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENTOP/S,OPENBOTTOM/S", "cylinders");
+        notYet("CYLINDER", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
+               "cylinders");
         notYet("CONE", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENBOTTOM/S", "cones");
-        notYet("SOR",
-               "SURF/A,POINTS/M/A,POS,SIZE,ALIGN,ACTOR,ACCURATE/S,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
-               "surfaces of revolution");
+        notYet(
+            "SOR",
+            "SURF/A,POINTS/M/A,POS,SIZE,ALIGN,ACTOR,ACCURATE/S,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
+            "surfaces of revolution");
         notYet("CSG", "OPERATOR,INVERTED/S", "constructive solid geometry");
         add("LOADOBJ", "NAME/A,POS,ALIGN,SCALE,ACTOR,SURFACE", [](B& b, const C& c) -> Reply {
             loadObject(b, c);
@@ -798,9 +842,12 @@ struct CommandTable {
             b.sceneChanged_ = true;
             return {};
         });
-        add("POSITION", "FROM/A,TO/A,POS/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::position, "POS"); });
-        add("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::alignment, "ALIGN"); });
-        add("SIZE", "FROM/A,TO/A,SIZE/A,TYPE", [](B& b, const C& c) { return keyframe(b, c, &Actor::size, "SIZE"); });
+        add("POSITION", "FROM/A,TO/A,POS/A,TYPE",
+            [](B& b, const C& c) { return keyframe(b, c, &Actor::position, "POS"); });
+        add("ALIGNMENT", "FROM/A,TO/A,ALIGN/A,TYPE",
+            [](B& b, const C& c) { return keyframe(b, c, &Actor::alignment, "ALIGN"); });
+        add("SIZE", "FROM/A,TO/A,SIZE/A,TYPE",
+            [](B& b, const C& c) { return keyframe(b, c, &Actor::size, "SIZE"); });
         return t;
     }
 
@@ -843,7 +890,8 @@ void SceneBuilder::resetAll() {
 uint32_t SceneBuilder::snapshot() {
     const Scene* last = lastSnapshot_ ? &program_.scenes[*lastSnapshot_] : nullptr;
     bool sameOctree = last && last->octreeDepth == octreeDepth_ &&
-                      last->octreeDepthGiven == octreeDepthGiven_ && last->minObjects == minObjects_;
+                      last->octreeDepthGiven == octreeDepthGiven_ &&
+                      last->minObjects == minObjects_;
     if (!sceneChanged_ && sameOctree) return *lastSnapshot_;
     Scene s = scene_;
     s.octreeDepth = octreeDepth_;
@@ -857,7 +905,8 @@ uint32_t SceneBuilder::snapshot() {
 
 Reply SceneBuilder::send(const Command& command) {
     auto located = [&](uint32_t offset, uint32_t length) {
-        if (command.columnsExact) return command.where.shifted(offset, std::max<uint32_t>(length, 1));
+        if (command.columnsExact)
+            return command.where.shifted(offset, std::max<uint32_t>(length, 1));
         return command.where;
     };
     auto report = [&](const ArgError& e, bool warning = false) {
@@ -887,7 +936,8 @@ Reply SceneBuilder::send(const Command& command) {
         std::string message = "unknown command " + quote(items.front().text);
         if (word == "DISPLAY") message += " (documented, but never part of a released RayStorm)";
         if (word == "INCLUDE" || word == "INCLUDEPATH")
-            message += " (INCLUDE belongs to the plain command form, not to commands sent from REXX)";
+            message +=
+                " (INCLUDE belongs to the plain command form, not to commands sent from REXX)";
         return failed({message, err::kUnknownCommand, items.front().offset, items.front().length});
     }
 
@@ -923,6 +973,8 @@ void SceneBuilder::noteDependency(const std::string& path) {
     if (std::find(deps.begin(), deps.end(), path) == deps.end()) deps.push_back(path);
 }
 
-Program SceneBuilder::finish() { return std::move(program_); }
+Program SceneBuilder::finish() {
+    return std::move(program_);
+}
 
 } // namespace rs::scene

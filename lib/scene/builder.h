@@ -3,14 +3,14 @@
 // argument on the way; a STARTRENDER snapshots the scene as it stands into a render job.
 #pragma once
 
+#include "base/diagnostics.h"
+#include "scene/model.h"
+#include "script/command.h"
+
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "base/diagnostics.h"
-#include "scene/model.h"
-#include "script/command.h"
 
 namespace rs::scene {
 

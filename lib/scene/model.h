@@ -3,17 +3,16 @@
 // internal floats (1.0 = byte 255), defaults are RayStorm's (spec 1.3).
 #pragma once
 
-#include <array>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <glm/vec3.hpp>
-
 #include "image/image.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
+
+#include <array>
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace rs::scene {
 

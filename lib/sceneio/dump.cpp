@@ -1,15 +1,14 @@
 #include "sceneio/dump.h"
 
+#include "schema/scene_generated.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <flatbuffers/reflection.h>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <flatbuffers/reflection.h>
-
-#include "schema/scene_generated.h"
 
 namespace rs {
 extern const std::span<const unsigned char> kSceneSchemaBinary;
@@ -95,9 +94,7 @@ class TextEmitter : public Emitter {
     std::string element() { return "[" + std::to_string(index_.back()++) + "]"; }
 
   private:
-    void line(const std::string& s) {
-        out_ << std::string(indent_ * 2, ' ') << s << '\n';
-    }
+    void line(const std::string& s) { out_ << std::string(indent_ * 2, ' ') << s << '\n'; }
     void separator() {
         if (compactDepth_ == 0) {
             out_ << std::string(indent_ * 2, ' ');
@@ -165,7 +162,8 @@ class Walker {
     Walker(const reflection::Schema& schema, Emitter& out, bool json, TextEmitter* text)
         : schema_(schema), out_(out), json_(json), text_(text) {}
 
-    void table(const std::string& name, const reflection::Object& object, const flatbuffers::Table& t) {
+    void table(const std::string& name, const reflection::Object& object,
+               const flatbuffers::Table& t) {
         out_.beginObject(name, false);
         for (const reflection::Field* f : ordered(object)) tableField(*f, t);
         out_.endObject();
@@ -174,9 +172,12 @@ class Walker {
   private:
     // The schema lists fields by name; the file's own order (field ids) reads better.
     static std::vector<const reflection::Field*> ordered(const reflection::Object& object) {
-        std::vector<const reflection::Field*> fields(object.fields()->begin(), object.fields()->end());
+        std::vector<const reflection::Field*> fields(object.fields()->begin(),
+                                                     object.fields()->end());
         std::sort(fields.begin(), fields.end(),
-                  [](const reflection::Field* a, const reflection::Field* b) { return a->id() < b->id(); });
+                  [](const reflection::Field* a, const reflection::Field* b) {
+                      return a->id() < b->id();
+                  });
         return fields;
     }
 
@@ -231,21 +232,28 @@ class Walker {
             const reflection::Object& object = *schema_.objects()->Get(type.index());
             if (object.is_struct()) {
                 const uint8_t* p = t.GetStruct<const uint8_t*>(f.offset());
-                if (p) structValue(name, object, p);
-                else out_.value(name, json_ ? "null" : "(absent)", false);
+                if (p)
+                    structValue(name, object, p);
+                else
+                    out_.value(name, json_ ? "null" : "(absent)", false);
             } else {
                 const flatbuffers::Table* sub = flatbuffers::GetFieldT(t, f);
-                if (sub) table(name, object, *sub);
-                else out_.value(name, json_ ? "null" : "(absent)", false);
+                if (sub)
+                    table(name, object, *sub);
+                else
+                    out_.value(name, json_ ? "null" : "(absent)", false);
             }
             break;
         }
-        case reflection::Vector: vector(name, f, t); break;
+        case reflection::Vector:
+            vector(name, f, t);
+            break;
         default: {
             // An absent scalar reads as its default, which is what the program sees.
             if (t.GetAddressOf(f.offset())) {
                 scalar(name, type.base_type(), type, t.GetAddressOf(f.offset()));
-            } else if (type.base_type() == reflection::Float || type.base_type() == reflection::Double) {
+            } else if (type.base_type() == reflection::Float ||
+                       type.base_type() == reflection::Double) {
                 out_.value(name, number(f.default_real(), json_), false);
             } else if (type.base_type() == reflection::Bool) {
                 out_.value(name, f.default_integer() ? "true" : "false", false);
@@ -270,17 +278,22 @@ class Walker {
                 if (object.is_struct()) {
                     structValue(elementName(), object, v->Data() + i * object.bytesize());
                 } else {
-                    auto* tables = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::Table>>*>(v);
-                    table(elementName(), object, *tables->Get(static_cast<flatbuffers::uoffset_t>(i)));
+                    auto* tables = reinterpret_cast<
+                        const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::Table>>*>(v);
+                    table(elementName(), object,
+                          *tables->Get(static_cast<flatbuffers::uoffset_t>(i)));
                 }
             }
         } else if (element == reflection::String) {
-            auto* strings = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>*>(v);
+            auto* strings = reinterpret_cast<
+                const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>*>(v);
             for (size_t i = 0; i < size; ++i)
-                out_.value(elementName(), strings->Get(static_cast<flatbuffers::uoffset_t>(i))->str(), true);
+                out_.value(elementName(),
+                           strings->Get(static_cast<flatbuffers::uoffset_t>(i))->str(), true);
         } else {
             size_t width = flatbuffers::GetTypeSize(element);
-            for (size_t i = 0; i < size; ++i) scalar(elementName(), element, type, v->Data() + i * width);
+            for (size_t i = 0; i < size; ++i)
+                scalar(elementName(), element, type, v->Data() + i * width);
         }
         out_.endArray();
     }
@@ -324,8 +337,10 @@ class Digest {
         }
         case reflection::Obj: {
             const reflection::Object& object = *schema_.objects()->Get(type.index());
-            if (object.is_struct()) bytes(t.GetStruct<const uint8_t*>(f.offset()), object.bytesize());
-            else table(object, *flatbuffers::GetFieldT(t, f));
+            if (object.is_struct())
+                bytes(t.GetStruct<const uint8_t*>(f.offset()), object.bytesize());
+            else
+                table(object, *flatbuffers::GetFieldT(t, f));
             break;
         }
         case reflection::Vector: {
@@ -336,11 +351,14 @@ class Digest {
                 if (object.is_struct()) {
                     bytes(v->Data(), size_t{v->size()} * object.bytesize());
                 } else {
-                    auto* tables = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::Table>>*>(v);
-                    for (flatbuffers::uoffset_t i = 0; i < tables->size(); ++i) table(object, *tables->Get(i));
+                    auto* tables = reinterpret_cast<
+                        const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::Table>>*>(v);
+                    for (flatbuffers::uoffset_t i = 0; i < tables->size(); ++i)
+                        table(object, *tables->Get(i));
                 }
             } else if (type.element() == reflection::String) {
-                auto* strings = reinterpret_cast<const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>*>(v);
+                auto* strings = reinterpret_cast<
+                    const flatbuffers::Vector<flatbuffers::Offset<flatbuffers::String>>*>(v);
                 for (flatbuffers::uoffset_t i = 0; i < strings->size(); ++i) {
                     number(strings->Get(i)->size());
                     bytes(strings->Get(i)->data(), strings->Get(i)->size());
@@ -372,14 +390,16 @@ uint64_t jobDigest(std::span<const uint8_t> bytes, uint32_t jobIndex) {
     const fb::SceneFile& file = *fb::GetSceneFile(bytes.data());
     const fb::Job& job = *file.jobs()->Get(jobIndex);
     Digest digest(schema);
-    digest.table(objectNamed(schema, "rs.fb.Job"), *reinterpret_cast<const flatbuffers::Table*>(&job));
+    digest.table(objectNamed(schema, "rs.fb.Job"),
+                 *reinterpret_cast<const flatbuffers::Table*>(&job));
     digest.table(objectNamed(schema, "rs.fb.Scene"),
                  *reinterpret_cast<const flatbuffers::Table*>(file.scenes()->Get(job.scene())));
     // Pictures are few and shared; the digest takes them all rather than tracing which ones
     // the job's brushes and world name.
     if (file.pictures())
         for (const fb::Picture* p : *file.pictures())
-            digest.table(objectNamed(schema, "rs.fb.Picture"), *reinterpret_cast<const flatbuffers::Table*>(p));
+            digest.table(objectNamed(schema, "rs.fb.Picture"),
+                         *reinterpret_cast<const flatbuffers::Table*>(p));
     return digest.value();
 }
 

@@ -14,7 +14,9 @@ namespace {
 // A vertex by the bits of its position and, in a group with smooth triangles, its normal.
 struct VertexKey {
     uint32_t bits[6] = {};
-    bool operator==(const VertexKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+    bool operator==(const VertexKey& o) const {
+        return std::memcmp(bits, o.bits, sizeof bits) == 0;
+    }
 };
 
 struct VertexKeyHash {
@@ -75,7 +77,8 @@ octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s) {
     for (const scene::Triangle& t : g.triangles) triangles.push_back(t.v);
     octree::Options options;
     // A script's DEPTH caps the tree; without one the cost estimate chooses the depth.
-    options.maxDepth = s.octreeDepthGiven ? std::min(s.octreeDepth, octree::kMaxScriptDepth) : octree::kMaxDepth;
+    options.maxDepth =
+        s.octreeDepthGiven ? std::min(s.octreeDepth, octree::kMaxScriptDepth) : octree::kMaxDepth;
     options.depthChosen = !s.octreeDepthGiven;
     options.minObjects = s.minObjects;
     return octree::build({spheres, g.vertices, triangles}, options);
@@ -124,7 +127,8 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
         shortRefs, tree.built ? &contentLo : nullptr, tree.built ? &contentHi : nullptr);
     return fb::CreateGroup(fbb, fbb.CreateVectorOfStructs(spheres),
                            fbb.CreateVectorOfStructs(vertices), fbb.CreateVectorOfStructs(normals),
-                           fbb.CreateVectorOfStructs(triangles), octreeTable, g.actor ? static_cast<int32_t>(*g.actor) : -1);
+                           fbb.CreateVectorOfStructs(triangles), octreeTable,
+                           g.actor ? static_cast<int32_t>(*g.actor) : -1);
 }
 
 } // namespace rs::sceneio::detail

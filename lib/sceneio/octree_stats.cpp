@@ -44,7 +44,8 @@ std::vector<OctreeStats> octreeStats(const fb::SceneFile& file) {
             s.vertices = sizeOf(g.vertices());
             s.cells = sizeOf(o.cells());
             uint64_t shortValues = sizeOf(o.short_refs()); // with the padding
-            s.shortRefs = shortValues > octree::kShortPadding ? shortValues - octree::kShortPadding : 0;
+            s.shortRefs =
+                shortValues > octree::kShortPadding ? shortValues - octree::kShortPadding : 0;
             s.storedRefs = sizeOf(o.refs()) + s.shortRefs;
             if (o.cells())
                 for (const fb::OctreeCell* c : *o.cells()) {

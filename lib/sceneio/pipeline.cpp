@@ -1,5 +1,8 @@
 #include "sceneio/pipeline.h"
 
+#include "base/files.h"
+#include "sceneio/dump.h"
+
 #include <cctype>
 #include <cerrno>
 #include <cstring>
@@ -8,14 +11,13 @@
 #include <sys/stat.h>
 #include <utime.h>
 
-#include "base/files.h"
-#include "sceneio/dump.h"
-
 namespace rs::sceneio {
 
 namespace {
 
-std::string stampDirectory(const std::string& scenePath) { return scenePath + ".stamps"; }
+std::string stampDirectory(const std::string& scenePath) {
+    return scenePath + ".stamps";
+}
 
 // Make splits words at blanks and treats $ specially; SAVEPIC names are the script's own, so
 // escape what make would misread.
@@ -32,9 +34,12 @@ std::string makeWord(const std::string& s) {
 std::string shellWord(const std::string& s) {
     std::string out = "'";
     for (char c : s) {
-        if (c == '\'') out += "'\\''";
-        else if (c == '$') out += "$$";
-        else out += c;
+        if (c == '\'')
+            out += "'\\''";
+        else if (c == '$')
+            out += "$$";
+        else
+            out += c;
     }
     return out + "'";
 }
@@ -47,7 +52,9 @@ std::string joinPath(const std::string& dir, const std::string& name) {
 std::string variablePrefix(const std::string& scenePath) {
     std::string stem = std::filesystem::path(scenePath).stem().string();
     std::string out;
-    for (char c : stem) out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(c)) : '_';
+    for (char c : stem)
+        out +=
+            std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(c)) : '_';
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out = "SCENE_" + out;
     return out;
 }
@@ -62,7 +69,8 @@ Expected<void> writeStamps(std::span<const uint8_t> bytes, const std::string& di
     uint32_t jobs = file.jobs() ? file.jobs()->size() : 0;
     for (uint32_t j = 0; j < jobs; ++j) {
         char digest[32];
-        std::snprintf(digest, sizeof digest, "%016llx\n", static_cast<unsigned long long>(jobDigest(bytes, j)));
+        std::snprintf(digest, sizeof digest, "%016llx\n",
+                      static_cast<unsigned long long>(jobDigest(bytes, j)));
         std::string path = directory + "/job" + std::to_string(j);
         auto old = readFile(path);
         if (old && *old == digest) continue;
@@ -74,12 +82,14 @@ Expected<void> writeStamps(std::span<const uint8_t> bytes, const std::string& di
 }
 
 void writeMakefile(const fb::SceneFile& file, const std::string& scenePath,
-                   const std::string& pictureDirectory, const std::string& rsrun, std::ostream& out) {
+                   const std::string& pictureDirectory, const std::string& rsrun,
+                   std::ostream& out) {
     std::string stamps = stampDirectory(scenePath);
     std::string prefix = variablePrefix(scenePath);
     out << "# Rules that render " << scenePath << " (made by rsrun --makefile). Include this file\n"
         << "# from a Makefile; `make -j` then renders the pictures in parallel, and a picture is\n"
-        << "# rendered again only when its job changed: rsrun --stamps rewrites a job's stamp only\n"
+        << "# rendered again only when its job changed: rsrun --stamps rewrites a job's stamp "
+           "only\n"
         << "# when the job's digest changes.\n"
         << "RSRUN ?= " << makeWord(rsrun) << "\n\n"
         << makeWord(stamps) << "/all: " << makeWord(scenePath) << "\n"

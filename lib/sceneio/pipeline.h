@@ -2,12 +2,12 @@
 // files that change only when the job behind them changes (rsrun --makefile, --stamps).
 #pragma once
 
+#include "base/expected.h"
+#include "schema/scene_generated.h"
+
 #include <iosfwd>
 #include <span>
 #include <string>
-
-#include "base/expected.h"
-#include "schema/scene_generated.h"
 
 namespace rs::sceneio {
 
@@ -19,6 +19,7 @@ Expected<void> writeStamps(std::span<const uint8_t> bytes, const std::string& di
 // `pictureDirectory`) from its stamp, and a variable listing every picture.
 // `rsrun` is the command the rules run (overridable with make's RSRUN).
 void writeMakefile(const fb::SceneFile& file, const std::string& scenePath,
-                   const std::string& pictureDirectory, const std::string& rsrun, std::ostream& out);
+                   const std::string& pictureDirectory, const std::string& rsrun,
+                   std::ostream& out);
 
 } // namespace rs::sceneio

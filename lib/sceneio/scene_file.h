@@ -3,15 +3,15 @@
 // every index and count before anything reads it.
 #pragma once
 
+#include "base/expected.h"
+#include "scene/model.h"
+#include "schema/scene_generated.h"
+
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
-
-#include "base/expected.h"
-#include "scene/model.h"
-#include "schema/scene_generated.h"
 
 namespace rs::sceneio {
 

@@ -1,26 +1,32 @@
-#include <algorithm>
-
-#include <glm/common.hpp>
-
 #include "sceneio/geometry_io.h"
 #include "sceneio/scene_file.h"
+
+#include <algorithm>
+#include <glm/common.hpp>
 
 namespace rs::sceneio {
 
 namespace {
 
 // The file's enums are the texture library's, value for value.
-static_assert(static_cast<int>(fb::TextureKind::Hurricane) == static_cast<int>(texture::Kind::Hurricane));
+static_assert(static_cast<int>(fb::TextureKind::Hurricane) ==
+              static_cast<int>(texture::Kind::Hurricane));
 static_assert(static_cast<int>(fb::TextureKind::Bump) == static_cast<int>(texture::Kind::Bump));
-static_assert(static_cast<int>(fb::BrushType::Specular) == static_cast<int>(texture::BrushType::Specular));
-static_assert(static_cast<int>(fb::BrushType::Filter) == static_cast<int>(texture::BrushType::Filter));
-static_assert(static_cast<int>(fb::BrushWrap::WrapXY) == static_cast<int>(texture::BrushWrap::WrapXY));
-static_assert(static_cast<int>(fb::BrushWrap::WrapX) == static_cast<int>(texture::BrushWrap::WrapX));
+static_assert(static_cast<int>(fb::BrushType::Specular) ==
+              static_cast<int>(texture::BrushType::Specular));
+static_assert(static_cast<int>(fb::BrushType::Filter) ==
+              static_cast<int>(texture::BrushType::Filter));
+static_assert(static_cast<int>(fb::BrushWrap::WrapXY) ==
+              static_cast<int>(texture::BrushWrap::WrapXY));
+static_assert(static_cast<int>(fb::BrushWrap::WrapX) ==
+              static_cast<int>(texture::BrushWrap::WrapX));
 
 using detail::toFb;
 using detail::writeGroup;
 
-int32_t actorIndex(const std::optional<uint32_t>& actor) { return actor ? static_cast<int32_t>(*actor) : -1; }
+int32_t actorIndex(const std::optional<uint32_t>& actor) {
+    return actor ? static_cast<int32_t>(*actor) : -1;
+}
 
 flatbuffers::Offset<fb::Axes> writeAxes(flatbuffers::FlatBufferBuilder& fbb,
                                         const texture::TextureAxes& a) {
@@ -28,92 +34,108 @@ flatbuffers::Offset<fb::Axes> writeAxes(flatbuffers::FlatBufferBuilder& fbb,
     return fb::CreateAxes(fbb, &pos, &x, &y, &z, &size);
 }
 
-flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb, const scene::Scene& s) {
+flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb,
+                                          const scene::Scene& s) {
     std::vector<flatbuffers::Offset<fb::Surface>> surfaces;
     for (const scene::Surface& sf : s.surfaces) {
         std::vector<flatbuffers::Offset<fb::Brush>> brushes;
         for (const scene::Brush& b : sf.brushes) {
             const texture::Brush& m = b.mapping;
             brushes.push_back(fb::CreateBrush(fbb, b.picture, static_cast<fb::BrushType>(m.type),
-                                              static_cast<fb::BrushWrap>(m.wrap), m.repeat, m.mirror,
-                                              m.soft, writeAxes(fbb, m.axes), actorIndex(b.actor)));
+                                              static_cast<fb::BrushWrap>(m.wrap), m.repeat,
+                                              m.mirror, m.soft, writeAxes(fbb, m.axes),
+                                              actorIndex(b.actor)));
         }
         std::vector<flatbuffers::Offset<fb::Texture>> textures;
         for (const scene::Texture& t : sf.textures)
-            textures.push_back(fb::CreateTexture(fbb, static_cast<fb::TextureKind>(t.kind),
-                                                 fbb.CreateVector(t.parameters.data(), t.parameters.size()),
-                                                 writeAxes(fbb, t.axes), actorIndex(t.actor)));
-        fb::Vec3 ambient = toFb(sf.ambient), diffuse = toFb(sf.diffuse), specular = toFb(sf.specular),
-                 difftrans = toFb(sf.difftrans), spectrans = toFb(sf.spectrans),
-                 reflect = toFb(sf.reflect), transpar = toFb(sf.transpar);
-        surfaces.push_back(fb::CreateSurface(fbb, fbb.CreateString(sf.name), &ambient, &diffuse,
-                                             &specular, &difftrans, &spectrans, &reflect, &transpar,
-                                             sf.refexp, sf.transexp, sf.transluc, sf.refrindex,
-                                             sf.foglen, sf.bright, fbb.CreateVector(brushes),
-                                             fbb.CreateVector(textures)));
+            textures.push_back(
+                fb::CreateTexture(fbb, static_cast<fb::TextureKind>(t.kind),
+                                  fbb.CreateVector(t.parameters.data(), t.parameters.size()),
+                                  writeAxes(fbb, t.axes), actorIndex(t.actor)));
+        fb::Vec3 ambient = toFb(sf.ambient), diffuse = toFb(sf.diffuse),
+                 specular = toFb(sf.specular), difftrans = toFb(sf.difftrans),
+                 spectrans = toFb(sf.spectrans), reflect = toFb(sf.reflect),
+                 transpar = toFb(sf.transpar);
+        surfaces.push_back(fb::CreateSurface(
+            fbb, fbb.CreateString(sf.name), &ambient, &diffuse, &specular, &difftrans, &spectrans,
+            &reflect, &transpar, sf.refexp, sf.transexp, sf.transluc, sf.refrindex, sf.foglen,
+            sf.bright, fbb.CreateVector(brushes), fbb.CreateVector(textures)));
     }
     std::vector<flatbuffers::Offset<fb::Light>> lights;
     for (const scene::Light& l : s.lights) {
         fb::Vec3 pos = toFb(l.position), color = toFb(l.color), look = toFb(l.lookpoint),
                  dir = toFb(l.direction);
-        fb::LightKind kind = l.kind == scene::LightKind::Point ? fb::LightKind::Point
+        fb::LightKind kind = l.kind == scene::LightKind::Point  ? fb::LightKind::Point
                              : l.kind == scene::LightKind::Spot ? fb::LightKind::Spot
                                                                 : fb::LightKind::Directional;
-        lights.push_back(fb::CreateLight(fbb, kind, &pos, &color, l.size, l.shadow, l.falloff, &look,
-                                         l.cosAngle, l.falloffRadius, &dir, actorIndex(l.actor),
-                                         actorIndex(l.lookActor)));
+        lights.push_back(fb::CreateLight(fbb, kind, &pos, &color, l.size, l.shadow, l.falloff,
+                                         &look, l.cosAngle, l.falloffRadius, &dir,
+                                         actorIndex(l.actor), actorIndex(l.lookActor)));
     }
     std::vector<fb::Plane> planes;
-    for (const scene::Plane& p : s.planes) planes.emplace_back(toFb(p.point), toFb(p.normal), p.surface);
+    for (const scene::Plane& p : s.planes)
+        planes.emplace_back(toFb(p.point), toFb(p.normal), p.surface);
     std::vector<flatbuffers::Offset<fb::Group>> groups{writeGroup(fbb, s.group, s)};
     for (const scene::Group& g : s.actorGroups) groups.push_back(writeGroup(fbb, g, s));
     auto keys = [&](const std::vector<scene::Keyframe>& track) {
         std::vector<fb::Keyframe> out;
-        for (const scene::Keyframe& k : track) out.emplace_back(k.from, k.to, toFb(k.value), k.spline);
+        for (const scene::Keyframe& k : track)
+            out.emplace_back(k.from, k.to, toFb(k.value), k.spline);
         return fbb.CreateVectorOfStructs(out);
     };
     std::vector<flatbuffers::Offset<fb::Actor>> actors;
     for (const scene::Actor& a : s.actors)
-        actors.push_back(fb::CreateActor(fbb, fbb.CreateString(a.name), keys(a.position), keys(a.alignment),
-                                         keys(a.size)));
+        actors.push_back(fb::CreateActor(fbb, fbb.CreateString(a.name), keys(a.position),
+                                         keys(a.alignment), keys(a.size)));
     std::vector<int32_t> planeActors;
-    bool anyPlaneActor = std::any_of(s.planes.begin(), s.planes.end(), [](const scene::Plane& p) { return p.actor.has_value(); });
+    bool anyPlaneActor = std::any_of(s.planes.begin(), s.planes.end(),
+                                     [](const scene::Plane& p) { return p.actor.has_value(); });
     if (anyPlaneActor)
         for (const scene::Plane& p : s.planes) planeActors.push_back(actorIndex(p.actor));
     return fb::CreateScene(fbb, fbb.CreateVector(surfaces), fbb.CreateVector(lights),
-                           fbb.CreateVectorOfStructs(planes), fbb.CreateVector(groups), s.octreeDepth,
-                           s.minObjects, fbb.CreateVector(actors), fbb.CreateVector(planeActors));
+                           fbb.CreateVectorOfStructs(planes), fbb.CreateVector(groups),
+                           s.octreeDepth, s.minObjects, fbb.CreateVector(actors),
+                           fbb.CreateVector(planeActors));
 }
 
 fb::PictureFormat toFb(ImageFormat f) {
     switch (f) {
-    case ImageFormat::Ilbm: return fb::PictureFormat::Ilbm;
-    case ImageFormat::Png: return fb::PictureFormat::Png;
-    case ImageFormat::Tga: return fb::PictureFormat::Tga;
-    case ImageFormat::Jpeg: return fb::PictureFormat::Jpeg;
+    case ImageFormat::Ilbm:
+        return fb::PictureFormat::Ilbm;
+    case ImageFormat::Png:
+        return fb::PictureFormat::Png;
+    case ImageFormat::Tga:
+        return fb::PictureFormat::Tga;
+    case ImageFormat::Jpeg:
+        return fb::PictureFormat::Jpeg;
     }
     return fb::PictureFormat::Ilbm;
 }
 
 flatbuffers::Offset<fb::Job> writeJob(flatbuffers::FlatBufferBuilder& fbb, const scene::Job& j) {
-    fb::Vec3 pos = toFb(j.camera.position), view = toFb(j.camera.viewpoint), up = toFb(j.camera.viewup);
-    auto camera = fb::CreateCamera(fbb, &pos, &view, &up, j.camera.fovX, j.camera.fovY,
-                                   j.camera.focalDistance, j.camera.aperture,
-                                   actorIndex(j.camera.positionActor), actorIndex(j.camera.viewActor));
+    fb::Vec3 pos = toFb(j.camera.position), view = toFb(j.camera.viewpoint),
+             up = toFb(j.camera.viewup);
+    auto camera = fb::CreateCamera(
+        fbb, &pos, &view, &up, j.camera.fovX, j.camera.fovY, j.camera.focalDistance,
+        j.camera.aperture, actorIndex(j.camera.positionActor), actorIndex(j.camera.viewActor));
     fb::Vec3 back = toFb(j.world.background), ambient = toFb(j.world.ambient),
              fog = toFb(j.world.fogColor);
-    auto picture = [](const std::optional<uint32_t>& p) { return p ? static_cast<int32_t>(*p) : -1; };
+    auto picture = [](const std::optional<uint32_t>& p) {
+        return p ? static_cast<int32_t>(*p) : -1;
+    };
     auto world = fb::CreateWorld(fbb, &back, &ambient, j.world.randomJitter, j.world.fogLength,
                                  j.world.fogHeight, &fog, picture(j.world.backdrop),
                                  picture(j.world.reflectionMap));
     fb::Vec3 contrast = toFb(j.antialias.contrast);
-    auto antialias = fb::CreateAntialias(fbb, j.antialias.samples, j.antialias.filterWidth, &contrast);
+    auto antialias =
+        fb::CreateAntialias(fbb, j.antialias.samples, j.antialias.filterWidth, &contrast);
     std::vector<flatbuffers::Offset<fb::Output>> outputs;
     for (const scene::Output& o : j.outputs)
         outputs.push_back(fb::CreateOutput(fbb, fbb.CreateString(o.name), toFb(o.format)));
-    return fb::CreateJob(fbb, j.scene, j.width, j.height, camera, world, antialias, j.distribSamples,
-                         j.distribSoftShadow, j.quick, j.timeFrom, j.timeTo, j.left, j.top, j.right,
-                         j.bottom, j.hyperstep, fbb.CreateVector(outputs), j.sourceLine);
+    return fb::CreateJob(fbb, j.scene, j.width, j.height, camera, world, antialias,
+                         j.distribSamples, j.distribSoftShadow, j.quick, j.timeFrom, j.timeTo,
+                         j.left, j.top, j.right, j.bottom, j.hyperstep, fbb.CreateVector(outputs),
+                         j.sourceLine);
 }
 
 } // namespace

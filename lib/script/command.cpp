@@ -1,9 +1,9 @@
 #include "script/command.h"
 
+#include "base/error_codes.h"
+
 #include <cctype>
 #include <cstdlib>
-
-#include "base/error_codes.h"
 
 namespace rs {
 

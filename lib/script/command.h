@@ -3,10 +3,10 @@
 // one at a time to a CommandHost (the scene builder, or a printer for `rsc --commands`).
 #pragma once
 
+#include "base/source.h"
+
 #include <functional>
 #include <string>
-
-#include "base/source.h"
 
 namespace rs {
 

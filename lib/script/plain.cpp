@@ -1,11 +1,11 @@
 #include "script/plain.h"
 
+#include "base/error_codes.h"
+#include "script/readargs.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <variant>
-
-#include "base/error_codes.h"
-#include "script/readargs.h"
 
 namespace rs {
 
@@ -71,7 +71,8 @@ class PlainRunner {
     }
 
     void error(const Command& c, const ArgItem& at, std::string message, int code) {
-        diags_.error(c.where.shifted(at.offset, std::max<uint32_t>(at.length, 1)), std::move(message), code);
+        diags_.error(c.where.shifted(at.offset, std::max<uint32_t>(at.length, 1)),
+                     std::move(message), code);
     }
 
     bool belowErrorLimit(const SourceLocation& where) {
@@ -83,7 +84,9 @@ class PlainRunner {
 
     bool includePath(const Command& c, const std::vector<ArgItem>& items) {
         if (items.size() != 2) {
-            error(c, items.front(), "INCLUDEPATH takes one argument: a ;-separated list of directories", err::kSyntax);
+            error(c, items.front(),
+                  "INCLUDEPATH takes one argument: a ;-separated list of directories",
+                  err::kSyntax);
             return belowErrorLimit(c.where);
         }
         path_.clear();
@@ -98,12 +101,14 @@ class PlainRunner {
 
     bool include(const Command& c, const std::vector<ArgItem>& items) {
         if (items.size() != 2) {
-            error(c, items.front(), "INCLUDE takes one argument: the file to include", err::kSyntax);
+            error(c, items.front(), "INCLUDE takes one argument: the file to include",
+                  err::kSyntax);
             return belowErrorLimit(c.where);
         }
         const ArgItem& name = items[1];
         if (stack_.size() > options_.maxIncludeDepth) {
-            error(c, name, "INCLUDE nested more than " + std::to_string(options_.maxIncludeDepth) + " deep",
+            error(c, name,
+                  "INCLUDE nested more than " + std::to_string(options_.maxIncludeDepth) + " deep",
                   err::kIncludeNesting);
             return false;
         }
@@ -131,7 +136,8 @@ class PlainRunner {
         if (found.empty()) {
             std::string tried;
             for (const std::string& p : candidates) tried += (tried.empty() ? "" : ", ") + p;
-            error(c, name, "cannot open include file " + quote(name.text) + " (looked for " + tried + ")",
+            error(c, name,
+                  "cannot open include file " + quote(name.text) + " (looked for " + tried + ")",
                   err::kFileOpen);
             return belowErrorLimit(c.where);
         }
@@ -139,8 +145,9 @@ class PlainRunner {
         fs::path canonical = fs::weakly_canonical(found, ec);
         for (const SourceFile* open : stack_) {
             if (fs::weakly_canonical(open->path(), ec) == canonical) {
-                error(c, name, "INCLUDE of " + quote(name.text) + " includes itself (through " +
-                                   quote(stack_.back()->path()) + ")",
+                error(c, name,
+                      "INCLUDE of " + quote(name.text) + " includes itself (through " +
+                          quote(stack_.back()->path()) + ")",
                       err::kIncludeNesting);
                 return false;
             }
@@ -150,7 +157,8 @@ class PlainRunner {
             error(c, name, file.error().message, err::kFileOpen);
             return belowErrorLimit(c.where);
         }
-        if (filesRead_ && std::find(filesRead_->begin(), filesRead_->end(), found) == filesRead_->end())
+        if (filesRead_ &&
+            std::find(filesRead_->begin(), filesRead_->end(), found) == filesRead_->end())
             filesRead_->push_back(found);
         return run(**file);
     }

@@ -4,12 +4,12 @@
 // included file's commands are sent as if they stood in place of the INCLUDE line.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "base/diagnostics.h"
 #include "base/source.h"
 #include "script/command.h"
+
+#include <string>
+#include <vector>
 
 namespace rs {
 

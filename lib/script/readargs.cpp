@@ -1,19 +1,21 @@
 #include "script/readargs.h"
 
+#include "base/diagnostics.h"
+#include "base/error_codes.h"
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 
-#include "base/error_codes.h"
-#include "base/diagnostics.h"
-
 namespace rs {
 
 namespace {
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
+bool isBlank(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f';
+}
 
 bool equalsIgnoreCase(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
@@ -181,7 +183,8 @@ Template parseTemplate(std::string_view text) {
             size_t slash = part.find('/');
             spec.name = std::string(part.substr(0, slash));
             while (slash != std::string_view::npos && slash + 1 < part.size()) {
-                char f = static_cast<char>(std::toupper(static_cast<unsigned char>(part[slash + 1])));
+                char f =
+                    static_cast<char>(std::toupper(static_cast<unsigned char>(part[slash + 1])));
                 if (f == 'A') spec.required = true;
                 if (f == 'N') spec.kind = ArgKind::Number;
                 if (f == 'S') spec.kind = ArgKind::Switch;
@@ -326,7 +329,8 @@ std::variant<Arguments, ArgError> matchTemplate(const Template& tmpl,
                     ArgItem value = it;
                     value.text = it.text.substr(eq + 1);
                     value.offset = it.offset + static_cast<uint32_t>(eq) + 1;
-                    value.length = it.length > eq + 1 ? it.length - static_cast<uint32_t>(eq) - 1 : 0;
+                    value.length =
+                        it.length > eq + 1 ? it.length - static_cast<uint32_t>(eq) - 1 : 0;
                     if (value.text.empty())
                         return makeArgError("keyword " + spec.name + " needs a value", it);
                     if (spec.kind == ArgKind::Multiple)
@@ -348,7 +352,8 @@ std::variant<Arguments, ArgError> matchTemplate(const Template& tmpl,
                (tmpl[next].kind == ArgKind::Switch ||
                 (tmpl[next].kind != ArgKind::Multiple && values[next].has_value())))
             ++next;
-        if (next >= tmpl.size()) return makeArgError("too many arguments at " + quote(it->text), *it);
+        if (next >= tmpl.size())
+            return makeArgError("too many arguments at " + quote(it->text), *it);
         if (tmpl[next].kind == ArgKind::Multiple) {
             multiple.push_back(*it);
             continue;
@@ -360,7 +365,8 @@ std::variant<Arguments, ArgError> matchTemplate(const Template& tmpl,
     for (size_t k = 0; k < tmpl.size(); ++k) {
         if (!tmpl[k].required) continue;
         bool given = tmpl[k].kind == ArgKind::Multiple ? !multiple.empty() : values[k].has_value();
-        if (!given) return ArgError{"missing required argument " + tmpl[k].name, err::kSyntax, end, 1};
+        if (!given)
+            return ArgError{"missing required argument " + tmpl[k].name, err::kSyntax, end, 1};
     }
     return Arguments(tmpl, std::move(values), std::move(multiple), std::move(switches));
 }

@@ -6,13 +6,12 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 namespace rs {
 

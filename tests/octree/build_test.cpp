@@ -211,9 +211,9 @@ TEST(OctreeBuild, LeavesWithTheSameReferencesShareOneList) {
     scene::Group g = test::tessellatedSphere(16, 32, glm::vec3(9.0f), 0.5f);
     g.spheres.push_back({glm::vec3(-10.0f), 0.5f, 0});
     uint32_t b = uint32_t(g.vertices.size());
-    g.vertices.insert(g.vertices.end(), {glm::vec3(-10, -10, 0), glm::vec3(10, -10, 0.5f),
-                                         glm::vec3(0, 10, 0.2f), glm::vec3(-10, 0, -10),
-                                         glm::vec3(10, 0.3f, -10), glm::vec3(0, 0.1f, 10)});
+    g.vertices.insert(g.vertices.end(),
+                      {glm::vec3(-10, -10, 0), glm::vec3(10, -10, 0.5f), glm::vec3(0, 10, 0.2f),
+                       glm::vec3(-10, 0, -10), glm::vec3(10, 0.3f, -10), glm::vec3(0, 0.1f, 10)});
     g.triangles.push_back({{b, b + 1, b + 2}, 0, false});
     g.triangles.push_back({{b + 3, b + 4, b + 5}, 0, false});
     Soup s = fromGroup(g);
@@ -319,11 +319,14 @@ TEST(OctreeBuild, ATriangleTouchingASplitPlaneStaysOnItsSide) {
         octree::Box root = octree::build(s.input(), octree::Options{}).bounds;
         float mid = octree::midpoint(root.lo.x, root.hi.x), c = offset;
         uint32_t b = uint32_t(s.vertices.size()), first = uint32_t(s.triangles.size());
-        s.vertices.insert(s.vertices.end(),
-                          {{mid, c - 0.5f, c - 0.5f}, {mid, c + 0.5f, c - 0.4f}, {mid, c, c + 0.5f},
-                           {mid - 0.3f, c - 0.5f, c}, {mid - 0.3f, c + 0.5f, c + 0.2f},
-                           {mid + 0.3f, c - 0.5f, c}, {mid + 0.3f, c + 0.5f, c + 0.2f}});
-        s.triangles.push_back({b, b + 1, b + 2}); // in the plane x = mid
+        s.vertices.insert(s.vertices.end(), {{mid, c - 0.5f, c - 0.5f},
+                                             {mid, c + 0.5f, c - 0.4f},
+                                             {mid, c, c + 0.5f},
+                                             {mid - 0.3f, c - 0.5f, c},
+                                             {mid - 0.3f, c + 0.5f, c + 0.2f},
+                                             {mid + 0.3f, c - 0.5f, c},
+                                             {mid + 0.3f, c + 0.5f, c + 0.2f}});
+        s.triangles.push_back({b, b + 1, b + 2});     // in the plane x = mid
         s.triangles.push_back({b + 2, b + 3, b + 4}); // below it, touching it at a corner
         s.triangles.push_back({b + 2, b + 5, b + 6}); // above it, touching it at a corner
         octree::Octree t = octree::build(s.input(), octree::Options{});

@@ -126,14 +126,14 @@ TEST(OctreeFile, CorruptTreesAreTracedSafely) {
         {{fb::OctreeCell(0, 0xFFFFFFF)}, {0, 1}},
         {{fb::OctreeCell(0, 2)}, {0, 7}}, // no primitive 7
         {{fb::OctreeCell(0xFFFFFFF0u, octree::kInner | 0xFFu)}, {}},
-        {{fb::OctreeCell(2, kShort | 2u)}, {}, padded},            // short list past the end
-        {{fb::OctreeCell(0, kShort | 2u)}, {}, {0, 1}},            // without the padding
-        {{fb::OctreeCell(0, kShort | 63u)}, {0, 1}, padded},       // longer than stored
+        {{fb::OctreeCell(2, kShort | 2u)}, {}, padded},      // short list past the end
+        {{fb::OctreeCell(0, kShort | 2u)}, {}, {0, 1}},      // without the padding
+        {{fb::OctreeCell(0, kShort | 63u)}, {0, 1}, padded}, // longer than stored
         {{fb::OctreeCell(0xFFFFFFFFu, kShort | 1u)}, {}, padded},
-        {{fb::OctreeCell(0, kShort | 0xFFFFFFu << 6 | 2u)}, {}, padded}, // no such primitives
+        {{fb::OctreeCell(0, kShort | 0xFFFFFFu << 6 | 2u)}, {}, padded},     // no such primitives
         {{fb::OctreeCell(0, kShort | 2u)}, {}, {1, 0, 0, 0, 0, 0, 0, 0, 0}}, // out of order
         {{fb::OctreeCell(0, kShort | 2u)}, {}, {0xFFFF, 0xFFFF, 0, 0, 0, 0, 0, 0, 0}},
-        {{fb::OctreeCell(0, kShort | 0u)}, {}, padded},            // empty
+        {{fb::OctreeCell(0, kShort | 0u)}, {}, padded}, // empty
     };
     for (size_t i = 0; i < corrupt.size(); ++i) {
         auto file = sceneio::SceneFile::fromBuffer(
@@ -335,14 +335,16 @@ TEST(OctreeFile, RepeatedCornersAreStoredOnce) {
     // Two quads of two triangles each, every triangle with its own three corners; the second
     // quad is smooth, and its shared corner at (1, 1) has a different normal in each triangle.
     scene::Group g;
-    const glm::vec3 quad[2][3] = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
+    const glm::vec3 quad[2][3] = {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}},
+                                  {{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}};
     for (int q = 0; q < 2; ++q)
         for (int t = 0; t < 2; ++t) {
             uint32_t base = uint32_t(g.vertices.size());
             for (int k = 0; k < 3; ++k) {
                 g.vertices.push_back(quad[t][k] + glm::vec3(0, 0, 2.0f * q));
                 glm::vec3 n(0, 0, 1);
-                if (q == 1 && quad[t][k] == glm::vec3(1, 1, 0)) n = glm::normalize(glm::vec3(t, 0, 1));
+                if (q == 1 && quad[t][k] == glm::vec3(1, 1, 0))
+                    n = glm::normalize(glm::vec3(t, 0, 1));
                 g.normals.push_back(n);
             }
             g.triangles.push_back({{base, base + 1, base + 2}, 0, q == 1});

@@ -19,8 +19,8 @@ namespace rs {
 namespace {
 
 using render::GeometryOptions;
-using render::Kernels;
 using render::Hit;
+using render::Kernels;
 using render::PrimitiveId;
 using render::Ray;
 using render::SceneGeometry;
@@ -306,8 +306,8 @@ TEST(OctreeTrace, RaysAlongCellPlanesAndThroughCornersMatchBruteForce) {
     ASSERT_EQ(o.bounds_max()->z(), root.hi.z);
     ASSERT_GE(o.depth(), 3u);
     Geometries geo(test::sceneOf(file));
-    expectSameHits({&geo.bruteFast, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar}, 400'000 / kScale,
-                   [&](size_t i, std::mt19937& r) {
+    expectSameHits({&geo.bruteFast, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar},
+                   400'000 / kScale, [&](size_t i, std::mt19937& r) {
                        std::uniform_int_distribution<size_t> p(0, planes[0].size() - 1);
                        glm::vec3 corner(planes[0][p(r)], planes[1][p(r)], planes[2][p(r)]);
                        glm::vec3 d = test::randomDirection(r);
@@ -401,9 +401,9 @@ TEST(OctreeTrace, RaysAtTrianglesOnCellPlanesMatchBruteForce) {
                 std::uniform_real_distribution<float> unit(0.0f, 1.0f);
                 float x = unit(r), y = unit(r);
                 if (x + y > 1.0f) x = 1.0f - x, y = 1.0f - y;
-                glm::vec3 target = i % 3 == 0 ? a + x * (b - a) + y * (c - a) // inside
-                                   : i % 3 == 1 ? a + x * (b - a)             // on an edge
-                                                : (i % 2 ? a : c);            // a corner
+                glm::vec3 target = i % 3 == 0   ? a + x * (b - a) + y * (c - a) // inside
+                                   : i % 3 == 1 ? a + x * (b - a)               // on an edge
+                                                : (i % 2 ? a : c);              // a corner
                 // From close by (the walk's widening is smallest), from outside the root and
                 // from far away (the origin's rounding is largest).
                 float reach = i % 4 == 3 ? 40.0f : i % 2 ? 0.05f : 1.5f;
@@ -479,8 +479,7 @@ TEST(OctreeTrace, SixteenAndThirtyTwoBitListsInOneGroupMatchBruteForce) {
     std::mt19937 rng(11);
     scene::Group g;
     for (int i = 0; i < 50; ++i)
-        g.spheres.push_back(
-            {test::randomInBox(rng, glm::vec3(-0.5f), glm::vec3(0.5f)), 0.03f, 0});
+        g.spheres.push_back({test::randomInBox(rng, glm::vec3(-0.5f), glm::vec3(0.5f)), 0.03f, 0});
     auto cluster = [&](glm::vec3 centre, float size, int count) {
         for (int i = 0; i < count; ++i) {
             uint32_t b = uint32_t(g.vertices.size());
@@ -497,7 +496,8 @@ TEST(OctreeTrace, SixteenAndThirtyTwoBitListsInOneGroupMatchBruteForce) {
     const fb::Octree& o = *test::sceneOf(file).groups()->Get(0)->octree();
     size_t shortLeaves = 0, longLeaves = 0;
     for (const fb::OctreeCell* c : *o.cells())
-        if (!octree::isInner(c->info())) (octree::isShortLeaf(c->info()) ? shortLeaves : longLeaves)++;
+        if (!octree::isInner(c->info()))
+            (octree::isShortLeaf(c->info()) ? shortLeaves : longLeaves)++;
     ASSERT_GT(shortLeaves, 100u);
     ASSERT_GT(longLeaves, 100u);
     Geometries geo(test::sceneOf(file));
@@ -566,7 +566,8 @@ TEST(OctreeTrace, UnbuiltOctreeTracesEveryPrimitive) {
     ASSERT_FALSE(test::sceneOf(file).groups()->Get(0)->octree()->built());
     Geometries geo(test::sceneOf(file));
     expectSameHits(
-        {&geo.bruteScalar, &geo.octreeFast, &geo.octreeScalar}, 20'000, [](size_t, std::mt19937& r) {
+        {&geo.bruteScalar, &geo.octreeFast, &geo.octreeScalar}, 20'000,
+        [](size_t, std::mt19937& r) {
             return Ray{test::randomInBox(r, glm::vec3(-2), glm::vec3(2)), test::randomDirection(r)};
         });
 }

@@ -1,13 +1,12 @@
 // Rendered pixels against values computed here from the spec's formulas: the camera (5.1), the
 // shading model (3) and fog (3.7), independently of the renderer's code.
-#include <cmath>
-#include <optional>
-
-#include <glm/glm.hpp>
-#include <gtest/gtest.h>
-
 #include "spec_camera.h"
 #include "test_support.h"
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <optional>
 
 namespace rs {
 namespace {
@@ -32,7 +31,9 @@ std::optional<double> hitSphere(dvec3 o, dvec3 d, dvec3 c, double r, double* mar
     return std::nullopt;
 }
 
-int byteOf(double v) { return v <= 0 ? 0 : v >= 1 ? 255 : static_cast<int>(v * 255.0); }
+int byteOf(double v) {
+    return v <= 0 ? 0 : v >= 1 ? 255 : static_cast<int>(v * 255.0);
+}
 
 int channelError(const Image& img, uint32_t x, uint32_t y, int r, int g, int b) {
     const uint8_t* p = img.pixel(x, y);
@@ -317,9 +318,11 @@ SPHERE ball <0,2,0> 1.5
                 int v = byteOf(toLight.y * 200 / 255.0);
                 if (shadowed) {
                     ++shadowPixels;
-                    EXPECT_LE(channelError(full, x, y, 0, 0, 0), 0) << "shadow at " << x << "," << y;
+                    EXPECT_LE(channelError(full, x, y, 0, 0, 0), 0)
+                        << "shadow at " << x << "," << y;
                 }
-                EXPECT_LE(channelError(quick, x, y, v, v, v), 1) << "QUICK has no shadows: " << x << "," << y;
+                EXPECT_LE(channelError(quick, x, y, v, v, v), 1)
+                    << "QUICK has no shadows: " << x << "," << y;
                 if (!shadowed) {
                     EXPECT_LE(channelError(full, x, y, v, v, v), 1) << x << "," << y;
                 }

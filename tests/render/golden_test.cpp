@@ -1,12 +1,11 @@
 // Our scenes against pictures committed beside this test (tests/golden/, each one looked at when
 // it was made). Metric: per-channel error on 0..255.
-#include <filesystem>
-
-#include <gtest/gtest.h>
-
 #include "base/files.h"
 #include "image/compare.h"
 #include "test_support.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {
@@ -41,12 +40,14 @@ TEST_P(Golden, SceneMatchesItsReferencePicture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, Golden,
-                         ::testing::Values("simple", "glass", "spotlights", "fog", "softshadow", "dof"));
+                         ::testing::Values("simple", "glass", "spotlights", "fog", "softshadow",
+                                           "dof"));
 
 TEST(Golden, EveryOwnSceneHasAReference) {
     for (const auto& e : fs::directory_iterator(std::string(RS_SOURCE_DIR) + "/scenes")) {
         if (e.path().extension() != ".ray") continue;
-        fs::path ref = fs::path(RS_SOURCE_DIR) / "tests/golden" / (e.path().stem().string() + ".png");
+        fs::path ref =
+            fs::path(RS_SOURCE_DIR) / "tests/golden" / (e.path().stem().string() + ".png");
         EXPECT_TRUE(fs::exists(ref)) << "no reference picture for " << e.path();
     }
 }

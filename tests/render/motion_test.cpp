@@ -1,21 +1,20 @@
 // Actors in pictures: where a moved sphere appears, how a moving one smears over the shutter,
 // and that cameras, lights and textures follow their actors like geometry does.
-#include <cmath>
-
-#include <glm/glm.hpp>
-#include <gtest/gtest.h>
-
 #include "render/renderer.h"
 #include "spec_camera.h"
 #include "test_support.h"
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {
 
 using glm::dvec3;
 
-Image renderAt(const std::string& script, std::optional<double> from = {}, std::optional<double> to = {},
-               render::RenderStats* stats = nullptr) {
+Image renderAt(const std::string& script, std::optional<double> from = {},
+               std::optional<double> to = {}, render::RenderStats* stats = nullptr) {
     std::string errors;
     auto file = test::compile(script, &errors);
     EXPECT_TRUE(file) << errors;
@@ -96,7 +95,8 @@ STARTRENDER FROM 0 TO 1
         int expected = static_cast<int>(float(hits) / 64.0f * 255.0f);
         int got = img.pixel(x, row)[0];
         lit += got > 0;
-        EXPECT_NEAR(got, expected, 1) << "column " << x << ": " << hits << " of 64 samples see the sphere";
+        EXPECT_NEAR(got, expected, 1)
+            << "column " << x << ": " << hits << " of 64 samples see the sphere";
     }
     // The smear spans the path plus the sphere's width: from x = -4 to 4 on the screen.
     glm::dvec2 left = project(eye, {0, 0, 0}, {0, 1, 0}, 30, 7.5, w, h, {-4, 0, 0});
@@ -107,29 +107,37 @@ STARTRENDER FROM 0 TO 1
 
 TEST(MotionBlur, NothingMovingMeansOneSampleAPixel) {
     render::RenderStats stats;
-    renderAt("SETSCREEN 20 10\nNEWSURFACE s\nSPHERE s <0,0,0> 1\nDISTRIB 4\nSTARTRENDER FROM 0 TO 1\n", {}, {}, &stats);
+    renderAt(
+        "SETSCREEN 20 10\nNEWSURFACE s\nSPHERE s <0,0,0> 1\nDISTRIB 4\nSTARTRENDER FROM 0 TO 1\n",
+        {}, {}, &stats);
     EXPECT_EQ(stats.rays.primary, 200u);
 }
 
 int maxDifference(const Image& a, const Image& b) {
     int worst = 0;
-    for (size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
     return worst;
 }
 
 TEST(Actors, CameraLightAndTextureFollowTheirActors) {
-    const std::string common = "SETSCREEN 64 48\nSETWORLD [10,10,30] [20,20,20]\nNEWSURFACE floor\nDIFFUSE [200,200,200]\n"
-                               "NEWSURFACE ball\nDIFFUSE [220,80,40]\n";
+    const std::string common =
+        "SETSCREEN 64 48\nSETWORLD [10,10,30] [20,20,20]\nNEWSURFACE floor\nDIFFUSE [200,200,200]\n"
+        "NEWSURFACE ball\nDIFFUSE [220,80,40]\n";
     // Everything bound to one actor that moves by <1,0,2> over [0,4]; at t = 4 it must look as if
     // it had been placed there.
-    std::string moved = common + "NEWACTOR a\nPOSITION 0 4 <1,0,2>\n"
-                                 "SETCAMERA <0,3,-8> <0,0.5,0> <0,1,0> 50 38 POSACTOR a VIEWACTOR a\n"
-                                 "POINTLIGHT <-3,5,-3> SHADOW ACTOR a\n"
-                                 "NEWSURFACE tex\nDIFFUSE [240,240,240]\nIMTEXTURE checker.itx <0.01,0.01,0.01> <0,0,0> <0.4,0.4,0.4> 30 30 200 ACTOR a\n"
-                                 "PLANE floor\nSPHERE tex <0,1,0> 1 ACTOR a\nSTARTRENDER\n";
-    std::string placed = common + "SETCAMERA <1,3,-6> <1,0.5,2> <0,1,0> 50 38\nPOINTLIGHT <-2,5,-1> SHADOW\n"
-                                  "NEWSURFACE tex\nDIFFUSE [240,240,240]\nIMTEXTURE checker.itx <1.01,0.01,2.01> <0,0,0> <0.4,0.4,0.4> 30 30 200\n"
-                                  "PLANE floor\nSPHERE tex <1,1,2> 1\nSTARTRENDER\n";
+    std::string moved = common +
+                        "NEWACTOR a\nPOSITION 0 4 <1,0,2>\n"
+                        "SETCAMERA <0,3,-8> <0,0.5,0> <0,1,0> 50 38 POSACTOR a VIEWACTOR a\n"
+                        "POINTLIGHT <-3,5,-3> SHADOW ACTOR a\n"
+                        "NEWSURFACE tex\nDIFFUSE [240,240,240]\nIMTEXTURE checker.itx "
+                        "<0.01,0.01,0.01> <0,0,0> <0.4,0.4,0.4> 30 30 200 ACTOR a\n"
+                        "PLANE floor\nSPHERE tex <0,1,0> 1 ACTOR a\nSTARTRENDER\n";
+    std::string placed = common +
+                         "SETCAMERA <1,3,-6> <1,0.5,2> <0,1,0> 50 38\nPOINTLIGHT <-2,5,-1> SHADOW\n"
+                         "NEWSURFACE tex\nDIFFUSE [240,240,240]\nIMTEXTURE checker.itx "
+                         "<1.01,0.01,2.01> <0,0,0> <0.4,0.4,0.4> 30 30 200\n"
+                         "PLANE floor\nSPHERE tex <1,1,2> 1\nSTARTRENDER\n";
     Image a = renderAt(moved, 4.0), b = renderAt(placed);
     EXPECT_LE(maxDifference(a, b), 2);
     // The same texture not bound to the actor stays where it was: the sphere moves through it.

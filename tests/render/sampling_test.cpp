@@ -1,13 +1,12 @@
 // Antialiasing, soft shadows and depth of field against geometry worked out here, and the
 // determinism of every random number.
-#include <cmath>
-#include <vector>
-
-#include <glm/glm.hpp>
-#include <gtest/gtest.h>
-
 #include "render/renderer.h"
 #include "test_support.h"
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <vector>
 
 namespace rs {
 namespace {
@@ -29,11 +28,20 @@ std::string edgeScene(int samples, double edgeX) {
     return "SETSCREEN 40 40\nSETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 20\nPOINTLIGHT <0,0,-30>\n"
            "NEWSURFACE white BRIGHT\nDIFFUSE [255,255,255]\nSPECULAR [0,0,0]\n"
            "NEWSURFACE black BRIGHT\nDIFFUSE [0,0,0]\nSPECULAR [0,0,0]\n"
-           "TRIANGLE white <-50,-50,0> <" + x + ",-50,0> <" + x + ",50,0>\n"
-           "TRIANGLE white <-50,-50,0> <" + x + ",50,0> <-50,50,0>\n"
-           "TRIANGLE black <" + x + ",-50,0> <50,-50,0> <50,50,0>\n"
-           "TRIANGLE black <" + x + ",-50,0> <50,50,0> <" + x + ",50,0>\n"
-           "ANTIALIAS " + std::to_string(samples) + "\nSTARTRENDER\n";
+           "TRIANGLE white <-50,-50,0> <" +
+           x + ",-50,0> <" + x +
+           ",50,0>\n"
+           "TRIANGLE white <-50,-50,0> <" +
+           x +
+           ",50,0> <-50,50,0>\n"
+           "TRIANGLE black <" +
+           x +
+           ",-50,0> <50,-50,0> <50,50,0>\n"
+           "TRIANGLE black <" +
+           x + ",-50,0> <50,50,0> <" + x +
+           ",50,0>\n"
+           "ANTIALIAS " +
+           std::to_string(samples) + "\nSTARTRENDER\n";
 }
 
 TEST(Antialias, EdgePixelsConvergeToTheFilteredCoverage) {
@@ -51,7 +59,7 @@ TEST(Antialias, EdgePixelsConvergeToTheFilteredCoverage) {
     for (int n : {1, 2, 4, 8}) {
         double sum = 0;
         for (int k = 0; k < 10; ++k) {
-            double edge = 24.05 + k * 0.1;                // camera x of the edge
+            double edge = 24.05 + k * 0.1; // camera x of the edge
             Image img = renderWith(edgeScene(n, (edge - 20) * step));
             double expected = coverage(24, edge) * 255;
             sum += std::pow(img.pixel(24, 20)[0] - expected, 2.0);
@@ -71,15 +79,18 @@ TEST(Antialias, EdgePixelsConvergeToTheFilteredCoverage) {
 // The rule of spec 4.2, applied here to the first pass (an ANTIALIAS 1 render, which is the
 // same first pass): box edges, and every high-contrast cross with its four neighbours.
 TEST(Antialias, SupersamplesExactlyThePixelsTheContrastTestPicks) {
-    std::string scene = "SETSCREEN 48 36\nSETCAMERA <0,1,-8> <0,0.5,0> <0,1,0> 40 30\n"
-                        "SETWORLD [20,20,60] [10,10,10]\nPOINTLIGHT <-5,6,-5> SHADOW\n"
-                        "NEWSURFACE floor\nDIFFUSE [200,200,160]\nNEWSURFACE ball\nDIFFUSE [200,40,40]\n"
-                        "PLANE floor\nSPHERE ball <0,1,0> 1\nSPHERE ball <1.6,0.5,-1> 0.5\n";
+    std::string scene =
+        "SETSCREEN 48 36\nSETCAMERA <0,1,-8> <0,0.5,0> <0,1,0> 40 30\n"
+        "SETWORLD [20,20,60] [10,10,10]\nPOINTLIGHT <-5,6,-5> SHADOW\n"
+        "NEWSURFACE floor\nDIFFUSE [200,200,160]\nNEWSURFACE ball\nDIFFUSE [200,40,40]\n"
+        "PLANE floor\nSPHERE ball <0,1,0> 1\nSPHERE ball <1.6,0.5,-1> 0.5\n";
     Image first = renderWith(scene + "STARTRENDER LEFT 2 TOP 3 RIGHT 44 BOTTOM 33\n");
     std::vector<uint8_t> map;
     render::RenderOptions options;
     options.sampleMap = &map;
-    renderWith(scene + "ANTIALIAS 3 CONTRAST [40,30,60]\nSTARTRENDER LEFT 2 TOP 3 RIGHT 44 BOTTOM 33\n", options);
+    renderWith(scene +
+                   "ANTIALIAS 3 CONTRAST [40,30,60]\nSTARTRENDER LEFT 2 TOP 3 RIGHT 44 BOTTOM 33\n",
+               options);
     ASSERT_EQ(map.size(), size_t{48} * 36);
     const double threshold[3] = {40 / 255.0, 30 / 255.0, 60 / 255.0};
     std::vector<uint8_t> expected(map.size(), 0);
@@ -94,8 +105,9 @@ TEST(Antialias, SupersamplesExactlyThePixelsTheContrastTestPicks) {
             }
             bool high = false;
             for (int c = 0; c < 3; ++c) {
-                int v[5] = {first.pixel(x, y)[c], first.pixel(x - 1, y)[c], first.pixel(x + 1, y)[c],
-                            first.pixel(x, y - 1)[c], first.pixel(x, y + 1)[c]};
+                int v[5] = {first.pixel(x, y)[c], first.pixel(x - 1, y)[c],
+                            first.pixel(x + 1, y)[c], first.pixel(x, y - 1)[c],
+                            first.pixel(x, y + 1)[c]};
                 int lo = *std::min_element(v, v + 5), hi = *std::max_element(v, v + 5);
                 if (hi + lo > 0 && double(hi - lo) / (hi + lo) > threshold[c]) high = true;
             }
@@ -122,16 +134,18 @@ TEST(SoftShadow, PenumbraOfASphereLightBehindADiskMatchesTheGeometry) {
     for (int k = 0; k < segments; ++k) {
         double a0 = 2 * M_PI * k / segments, a1 = 2 * M_PI * (k + 1) / segments;
         char buf[200];
-        std::snprintf(buf, sizeof buf, "TRIANGLE blocker <0,%g,0> <%.6f,%g,%.6f> <%.6f,%g,%.6f>\n", h,
-                      r * std::cos(a0), h, r * std::sin(a0), r * std::cos(a1), h, r * std::sin(a1));
+        std::snprintf(buf, sizeof buf, "TRIANGLE blocker <0,%g,0> <%.6f,%g,%.6f> <%.6f,%g,%.6f>\n",
+                      h, r * std::cos(a0), h, r * std::sin(a0), r * std::cos(a1), h,
+                      r * std::sin(a1));
         disk += buf;
     }
     // The camera looks straight down from below the disk; the middle row sees the floor's x axis.
     const double fx = 2 * glm::degrees(std::atan(7.0 / 4.0));
-    std::string lit = "SETSCREEN 141 5\nSETCAMERA <0,4,0> <0,0,0> <0,0,1> " + std::to_string(fx) +
-                      " 3\nSETWORLD [0,0,0] RANDJIT\nPOINTLIGHT <0,10,0> [255,255,255] SIZE 2 SHADOW\n"
-                      "DISTRIB SOFTSHADOW 8\nNEWSURFACE floor\nDIFFUSE [255,255,255]\nSPECULAR [0,0,0]\n"
-                      "NEWSURFACE blocker\nPLANE floor\n";
+    std::string lit =
+        "SETSCREEN 141 5\nSETCAMERA <0,4,0> <0,0,0> <0,0,1> " + std::to_string(fx) +
+        " 3\nSETWORLD [0,0,0] RANDJIT\nPOINTLIGHT <0,10,0> [255,255,255] SIZE 2 SHADOW\n"
+        "DISTRIB SOFTSHADOW 8\nNEWSURFACE floor\nDIFFUSE [255,255,255]\nSPECULAR [0,0,0]\n"
+        "NEWSURFACE blocker\nPLANE floor\n";
     Image img = renderWith(lit + disk + "STARTRENDER\n");
     Image open = renderWith(lit + "STARTRENDER\n");
     auto visible = [&](double px) {
@@ -164,7 +178,8 @@ TEST(SoftShadow, PenumbraOfASphereLightBehindADiskMatchesTheGeometry) {
     }
     EXPECT_LE(worst, 0.06) << "the rendered penumbra follows the integrated one";
     const double pixel = halfWidth / 70.5;
-    EXPECT_NEAR(lastDark, r - (R - r) * h / (H - h), 2 * pixel) << "the integration agrees with the formula";
+    EXPECT_NEAR(lastDark, r - (R - r) * h / (H - h), 2 * pixel)
+        << "the integration agrees with the formula";
     // Off the axis the light's disk tilts to face the floor point, which only widens the penumbra.
     EXPECT_GE(firstLit, r + (R + r) * h / (H - h) - pixel);
     EXPECT_LE(firstLit, r + (R + r) * h / (H - h) + 0.7);
@@ -185,15 +200,20 @@ TEST(SoftShadow, PenumbraOfASphereLightBehindADiskMatchesTheGeometry) {
 // edge becomes a ramp of that half-width.
 double rampHalfWidthPixels(double wallDistance, double aperture) {
     char buf[900];
-    std::snprintf(buf, sizeof buf,
-                  "SETSCREEN 100 5\nSETCAMERA <0,0,0> <0,0,10> <0,1,0> 30 1.5 10 %g\nSETWORLD [0,0,0] RANDJIT\n"
-                  "POINTLIGHT <0,0,-5>\nNEWSURFACE white BRIGHT\nDIFFUSE [255,255,255]\nSPECULAR [0,0,0]\n"
-                  "NEWSURFACE black BRIGHT\nDIFFUSE [0,0,0]\nSPECULAR [0,0,0]\n"
-                  "TRIANGLE white <-50,-50,%g> <0,-50,%g> <0,50,%g>\nTRIANGLE white <-50,-50,%g> <0,50,%g> <-50,50,%g>\n"
-                  "TRIANGLE black <0,-50,%g> <50,-50,%g> <50,50,%g>\nTRIANGLE black <0,-50,%g> <50,50,%g> <0,50,%g>\n"
-                  "ANTIALIAS 8\nSTARTRENDER\n",
-                  aperture, wallDistance, wallDistance, wallDistance, wallDistance, wallDistance, wallDistance,
-                  wallDistance, wallDistance, wallDistance, wallDistance, wallDistance, wallDistance);
+    std::snprintf(
+        buf, sizeof buf,
+        "SETSCREEN 100 5\nSETCAMERA <0,0,0> <0,0,10> <0,1,0> 30 1.5 10 %g\nSETWORLD [0,0,0] "
+        "RANDJIT\n"
+        "POINTLIGHT <0,0,-5>\nNEWSURFACE white BRIGHT\nDIFFUSE [255,255,255]\nSPECULAR [0,0,0]\n"
+        "NEWSURFACE black BRIGHT\nDIFFUSE [0,0,0]\nSPECULAR [0,0,0]\n"
+        "TRIANGLE white <-50,-50,%g> <0,-50,%g> <0,50,%g>\nTRIANGLE white <-50,-50,%g> <0,50,%g> "
+        "<-50,50,%g>\n"
+        "TRIANGLE black <0,-50,%g> <50,-50,%g> <50,50,%g>\nTRIANGLE black <0,-50,%g> <50,50,%g> "
+        "<0,50,%g>\n"
+        "ANTIALIAS 8\nSTARTRENDER\n",
+        aperture, wallDistance, wallDistance, wallDistance, wallDistance, wallDistance,
+        wallDistance, wallDistance, wallDistance, wallDistance, wallDistance, wallDistance,
+        wallDistance);
     Image img = renderWith(buf);
     // The ramp's extent: from the last column above 95 % to the first below 5 %.
     int first = -1, last = -1;
@@ -226,9 +246,12 @@ TEST(DepthOfField, APointAtTheFocalDistanceRendersAsWithThePinhole) {
                         "NEWSURFACE s BRIGHT\nDIFFUSE [255,200,0]\nSPECULAR [0,0,0]\n"
                         "TRIANGLE s <-1,-1,0> <1,-0.5,0> <0,1.2,0>\nANTIALIAS 4\n";
     // A lens too small to blur, so every pixel is supersampled the same way.
-    Image pinhole = renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 10 0.00001\n" + scene + "STARTRENDER\n");
-    Image lens = renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 10 0.4\n" + scene + "STARTRENDER\n");
-    Image blurred = renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 6 0.4\n" + scene + "STARTRENDER\n");
+    Image pinhole = renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 10 0.00001\n" + scene +
+                               "STARTRENDER\n");
+    Image lens =
+        renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 10 0.4\n" + scene + "STARTRENDER\n");
+    Image blurred =
+        renderWith("SETCAMERA <0,0,-10> <0,0,0> <0,1,0> 20 15 6 0.4\n" + scene + "STARTRENDER\n");
     int worstFocused = 0, worstBlurred = 0;
     double meanFocused = 0;
     for (size_t i = 0; i < pinhole.pixels.size(); ++i) {
@@ -246,11 +269,13 @@ TEST(DepthOfField, APointAtTheFocalDistanceRendersAsWithThePinhole) {
 
 TEST(Sampling, SamePixelsForAnyThreadCountWithAndWithoutJitter) {
     for (const char* jitter : {"", " RANDJIT"}) {
-        std::string scene = std::string("SETSCREEN 64 48\nSETCAMERA <0,2,-8> <0,0.5,0> <0,1,0> 40 30 8 0.3\n"
-                                        "SETWORLD [20,20,60] [10,10,10]") + jitter +
-                            "\nPOINTLIGHT <-5,6,-5> SIZE 1 SHADOW\nDISTRIB SOFTSHADOW 3\nANTIALIAS 3\n"
-                            "NEWSURFACE floor\nDIFFUSE [200,200,160]\nNEWSURFACE ball\nDIFFUSE [200,40,40]\n"
-                            "REFLECT [100,100,100]\nPLANE floor\nSPHERE ball <0,1,0> 1\nSTARTRENDER\n";
+        std::string scene =
+            std::string("SETSCREEN 64 48\nSETCAMERA <0,2,-8> <0,0.5,0> <0,1,0> 40 30 8 0.3\n"
+                        "SETWORLD [20,20,60] [10,10,10]") +
+            jitter +
+            "\nPOINTLIGHT <-5,6,-5> SIZE 1 SHADOW\nDISTRIB SOFTSHADOW 3\nANTIALIAS 3\n"
+            "NEWSURFACE floor\nDIFFUSE [200,200,160]\nNEWSURFACE ball\nDIFFUSE [200,40,40]\n"
+            "REFLECT [100,100,100]\nPLANE floor\nSPHERE ball <0,1,0> 1\nSTARTRENDER\n";
         render::RenderOptions one, many;
         one.threads = 1;
         many.threads = 3;
@@ -269,15 +294,18 @@ TEST(Sampling, SamePixelsForAnyThreadCountWithAndWithoutJitter) {
 }
 
 TEST(Sampling, ReferenceConvergesAndJobSettingsApproachIt) {
-    std::string scene = "SETSCREEN 48 36\nSETCAMERA <0,2,-8> <0,0.5,0> <0,1,0> 40 30\nSETWORLD [20,20,60] [10,10,10] RANDJIT\n"
-                        "POINTLIGHT <-5,6,-5> SIZE 1.5 SHADOW\nNEWSURFACE floor\nDIFFUSE [200,200,160]\n"
-                        "NEWSURFACE ball\nDIFFUSE [200,40,40]\nPLANE floor\nSPHERE ball <0,1,0> 1\nSTARTRENDER\n";
+    std::string scene =
+        "SETSCREEN 48 36\nSETCAMERA <0,2,-8> <0,0.5,0> <0,1,0> 40 30\nSETWORLD [20,20,60] "
+        "[10,10,10] RANDJIT\n"
+        "POINTLIGHT <-5,6,-5> SIZE 1.5 SHADOW\nNEWSURFACE floor\nDIFFUSE [200,200,160]\n"
+        "NEWSURFACE ball\nDIFFUSE [200,40,40]\nPLANE floor\nSPHERE ball <0,1,0> 1\nSTARTRENDER\n";
     render::RenderOptions ref;
     ref.referenceSide = 16;
     Image reference = renderWith(scene, ref);
     auto rmse = [&](const Image& img) {
         double s = 0;
-        for (size_t i = 0; i < img.pixels.size(); ++i) s += std::pow(img.pixels[i] - reference.pixels[i], 2.0);
+        for (size_t i = 0; i < img.pixels.size(); ++i)
+            s += std::pow(img.pixels[i] - reference.pixels[i], 2.0);
         return std::sqrt(s / img.pixels.size());
     };
     render::RenderOptions coarse, fine;

@@ -4,13 +4,12 @@
 // reference over 4×4 — by RMSE on the 0..1 scale. The pictures differ in shading details
 // (another renderer's lighting model), so the thresholds are loose; the same picture mirrored
 // scores far worse on every database (MirroredSceneFails checks that for each).
-#include <cmath>
-#include <filesystem>
-
-#include <gtest/gtest.h>
-
 #include "base/files.h"
 #include "test_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {
@@ -31,15 +30,18 @@ Image boxDownsample(const Image& in, uint32_t factor) {
             for (int c = 0; c < 3; ++c) {
                 uint32_t sum = 0;
                 for (uint32_t j = 0; j < factor; ++j)
-                    for (uint32_t i = 0; i < factor; ++i) sum += in.pixel(x * factor + i, y * factor + j)[c];
-                out.pixel(x, y)[c] = static_cast<uint8_t>((sum + factor * factor / 2) / (factor * factor));
+                    for (uint32_t i = 0; i < factor; ++i)
+                        sum += in.pixel(x * factor + i, y * factor + j)[c];
+                out.pixel(x, y)[c] =
+                    static_cast<uint8_t>((sum + factor * factor / 2) / (factor * factor));
             }
     return out;
 }
 
 TEST_P(Spd, RendersLikeTheReferencePicture) {
     std::string shared = test::sharedDir();
-    if (shared.empty()) GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+    if (shared.empty())
+        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
     const SpdCase& c = GetParam();
     std::string script = std::string(RS_SOURCE_DIR) + "/scenes/spd/" + c.name + ".ray";
     auto text = readFile(script);
@@ -73,14 +75,17 @@ TEST_P(Spd, RendersLikeTheReferencePicture) {
     Image mirrored = ours;
     for (uint32_t y = 0; y < ours.height; ++y)
         for (uint32_t x = 0; x < ours.width; ++x)
-            for (int k = 0; k < 3; ++k) mirrored.pixel(x, y)[k] = ours.pixel(ours.width - 1 - x, y)[k];
+            for (int k = 0; k < 3; ++k)
+                mirrored.pixel(x, y)[k] = ours.pixel(ours.width - 1 - x, y)[k];
     EXPECT_GT(rmse(mirrored), c.maxRmse * 1.5) << c.name << ": the threshold does not discriminate";
-    std::printf("%s: RMSE %.4f (mirrored %.4f, limit %.3f)\n", c.name, ok, rmse(mirrored), c.maxRmse);
+    std::printf("%s: RMSE %.4f (mirrored %.4f, limit %.3f)\n", c.name, ok, rmse(mirrored),
+                c.maxRmse);
 }
 
 INSTANTIATE_TEST_SUITE_P(Databases, Spd,
-                         ::testing::Values(SpdCase{"balls", 0.11}, SpdCase{"gears", 0.14}, SpdCase{"mount", 0.07},
-                                           SpdCase{"rings", 0.13}, SpdCase{"teapot", 0.07}, SpdCase{"tetra", 0.06},
+                         ::testing::Values(SpdCase{"balls", 0.11}, SpdCase{"gears", 0.14},
+                                           SpdCase{"mount", 0.07}, SpdCase{"rings", 0.13},
+                                           SpdCase{"teapot", 0.07}, SpdCase{"tetra", 0.06},
                                            SpdCase{"tree", 0.06}),
                          [](const auto& info) { return std::string(info.param.name); });
 

@@ -1,15 +1,14 @@
 // Textures, brushes, the backdrop and the reflection map as rendered, against the spec's
 // formulas, and the original renderer's own pictures of scripts that use them.
-#include <cmath>
-#include <filesystem>
-
-#include <glm/glm.hpp>
-#include <gtest/gtest.h>
-
 #include "base/files.h"
 #include "image/compare.h"
 #include "spec_camera.h"
 #include "test_support.h"
+
+#include <cmath>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {
@@ -21,14 +20,16 @@ using test::SpecCamera;
 
 int channelError(const Image& img, uint32_t x, uint32_t y, const uint8_t* expected) {
     const uint8_t* p = img.pixel(x, y);
-    return std::max({std::abs(p[0] - expected[0]), std::abs(p[1] - expected[1]), std::abs(p[2] - expected[2])});
+    return std::max(
+        {std::abs(p[0] - expected[0]), std::abs(p[1] - expected[1]), std::abs(p[2] - expected[2])});
 }
 
 class PictureDir : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rs_texr_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("rs_texr_" + std::to_string(getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -109,15 +110,19 @@ STARTRENDER
             // spec 9.1 FLAT without REPEAT: u0 = 1 − (q.x + s.x)/(2 s.x), U = 1 − u0.
             double u = (q.x + 2) / 4, v = 1 - (q.y + 1.5) / 3;
             double fu = u * pic.width, fv = v * pic.height;
-            if (std::abs(fu - std::round(fu)) < 0.05 || std::abs(fv - std::round(fv)) < 0.05) continue;
+            if (std::abs(fu - std::round(fu)) < 0.05 || std::abs(fv - std::round(fv)) < 0.05)
+                continue;
             if (std::abs(q.x) > 2 || std::abs(q.y) > 1.5) {
-                EXPECT_LE(channelError(img, x, y, grey), 1) << "outside the brush at " << x << "," << y;
+                EXPECT_LE(channelError(img, x, y, grey), 1)
+                    << "outside the brush at " << x << "," << y;
                 continue;
             }
             ++inside;
-            const uint8_t* expected = pic.pixel(static_cast<uint32_t>(fu), static_cast<uint32_t>(fv));
+            const uint8_t* expected =
+                pic.pixel(static_cast<uint32_t>(fu), static_cast<uint32_t>(fv));
             EXPECT_LE(channelError(img, x, y, expected), 1)
-                << "pixel " << x << "," << y << " is " << test::pixelText(img, x, y) << ", the brush has "
+                << "pixel " << x << "," << y << " is " << test::pixelText(img, x, y)
+                << ", the brush has "
                 << test::pixelText(pic, static_cast<uint32_t>(fu), static_cast<uint32_t>(fv));
         }
     EXPECT_GT(inside, 2000);
@@ -128,29 +133,34 @@ TEST_F(PictureDir, BackdropShowsUndistortedThroughATransparentSphere) {
     std::string path = picture("back.png", 50, 20, &pic);
     std::string scene = R"(
 SETSCREEN 100 80
-SETWORLD [0,0,0] BACKDROP ")" + path + R"("
+SETWORLD [0,0,0] BACKDROP ")" +
+                        path + R"("
 POINTLIGHT <0,0,-50>
 NEWSURFACE glass
 DIFFUSE [0,0,0]
 SPECULAR [0,0,0]
 REFRINDEX 1.5
 TRANSPAR )";
-    Image clear = test::renderScript(scene + "[255,255,255]\nSPHERE glass <0,0,0> 3\nSTARTRENDER\n");
-    Image tinted = test::renderScript(scene + "[255,128,255]\nSPHERE glass <0,0,0> 3\nSTARTRENDER\n");
+    Image clear =
+        test::renderScript(scene + "[255,255,255]\nSPHERE glass <0,0,0> 3\nSTARTRENDER\n");
+    Image tinted =
+        test::renderScript(scene + "[255,128,255]\nSPHERE glass <0,0,0> 3\nSTARTRENDER\n");
     int covered = 0;
     SpecCamera cam({0, 0, -10}, {0, 0, 0}, {0, 1, 0}, 45, 45, 100, 80);
     for (uint32_t y = 0; y < 80; ++y)
         for (uint32_t x = 0; x < 100; ++x) {
             // The backdrop is scaled nearest-neighbour to the picture size (spec 3.7).
             const uint8_t* b = pic.pixel(x * 50 / 100, y * 20 / 80);
-            EXPECT_LE(channelError(clear, x, y, b), 1) << "a clear sphere shows the backdrop as it is";
+            EXPECT_LE(channelError(clear, x, y, b), 1)
+                << "a clear sphere shows the backdrop as it is";
             dvec3 d = cam.direction(x, y);
             dvec3 f = cam.eye;
             double t = -glm::dot(f, d);
             double dist = glm::length(f + t * d);
             if (std::abs(dist - 3) < 0.05) continue;
             // Through the sphere the light crosses two surfaces, each filtering by TRANSPAR.
-            uint8_t expected[3] = {b[0], static_cast<uint8_t>(b[1] * (128 / 255.0) * (128 / 255.0)), b[2]};
+            uint8_t expected[3] = {b[0], static_cast<uint8_t>(b[1] * (128 / 255.0) * (128 / 255.0)),
+                                   b[2]};
             if (dist < 3) ++covered;
             EXPECT_LE(channelError(tinted, x, y, dist < 3 ? expected : b), 1) << x << "," << y;
         }
@@ -171,7 +181,8 @@ TEST_F(PictureDir, MirrorSphereSeesTheReflectionMap) {
     ASSERT_TRUE(writeImage(path, map, ImageFormat::Png));
     Image img = test::renderScript(R"(
 SETSCREEN 80 80
-SETWORLD [0,0,0] REFLMAP ")" + path + R"("
+SETWORLD [0,0,0] REFLMAP ")" + path +
+                                   R"("
 NEWSURFACE mirror
 DIFFUSE [0,0,0]
 SPECULAR [0,0,0]
@@ -187,7 +198,9 @@ STARTRENDER
             u = d.z > 0 ? 1 - t : t;
         }
         double x = u * 64, y = v * 32, fx = x - std::floor(x), fy = y - std::floor(y);
-        auto at = [&](long i, long j, int c) { return double(map.pixel(((i % 64) + 64) % 64, ((j % 32) + 32) % 32)[c]); };
+        auto at = [&](long i, long j, int c) {
+            return double(map.pixel(((i % 64) + 64) % 64, ((j % 32) + 32) % 32)[c]);
+        };
         dvec3 out;
         long i = static_cast<long>(std::floor(x)), j = static_cast<long>(std::floor(y));
         for (int c = 0; c < 3; ++c)
@@ -209,7 +222,8 @@ STARTRENDER
             dvec3 e = sample(r);
             uint8_t expected[3] = {uint8_t(e.r), uint8_t(e.g), uint8_t(e.b)};
             ++checked;
-            EXPECT_LE(channelError(img, x, y, expected), 2) << x << "," << y << " " << test::pixelText(img, x, y);
+            EXPECT_LE(channelError(img, x, y, expected), 2)
+                << x << "," << y << " " << test::pixelText(img, x, y);
         }
     EXPECT_GT(checked, 1500);
 }
@@ -228,7 +242,8 @@ class Original : public ::testing::TestWithParam<OriginalCase> {};
 
 TEST_P(Original, MatchesTheOriginalRender) {
     std::string shared = test::sharedDir();
-    if (shared.empty()) GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+    if (shared.empty())
+        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
     const OriginalCase& c = GetParam();
     std::string dir = shared + "/scenes/original/renders/";
     for (bool hires : {false, true}) {
@@ -237,8 +252,10 @@ TEST_P(Original, MatchesTheOriginalRender) {
         std::string script = *cmds;
         if (hires) {
             size_t at = script.find("SETSCREEN 160 128");
-            if (at != std::string::npos) script.replace(at, 17, "SETSCREEN 640 512");
-            else script = "SETSCREEN 512 512\n" + script;
+            if (at != std::string::npos)
+                script.replace(at, 17, "SETSCREEN 640 512");
+            else
+                script = "SETSCREEN 512 512\n" + script;
         }
         // The stream is compiled as if it were a file beside the renders, so /brushes resolves.
         std::string path = dir + c.name + ".cmds";
@@ -257,19 +274,24 @@ TEST_P(Original, MatchesTheOriginalRender) {
                     ++off;
                     break;
                 }
-        EXPECT_LE(double(off) / diff->pixelCount, c.maxOffFraction) << c.name << (hires ? " hires: " : ": ") << describe(*diff);
-        EXPECT_LE(diff->rmse, c.maxRmse) << c.name << (hires ? " hires: " : ": ") << describe(*diff);
+        EXPECT_LE(double(off) / diff->pixelCount, c.maxOffFraction)
+            << c.name << (hires ? " hires: " : ": ") << describe(*diff);
+        EXPECT_LE(diff->rmse, c.maxRmse)
+            << c.name << (hires ? " hires: " : ": ") << describe(*diff);
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scripts, Original,
-                         ::testing::Values(OriginalCase{"fog1", 0.0005, 0.5}, OriginalCase{"simple", 0.0005, 0.6},
-                                           OriginalCase{"brush", 0.0005, 0.5}, OriginalCase{"attrtest", 0.02, 3.0}),
+                         ::testing::Values(OriginalCase{"fog1", 0.0005, 0.5},
+                                           OriginalCase{"simple", 0.0005, 0.6},
+                                           OriginalCase{"brush", 0.0005, 0.5},
+                                           OriginalCase{"attrtest", 0.02, 3.0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(OriginalMarble, SameBackgroundAndColoursWithOurOwnNoise) {
     std::string shared = test::sharedDir();
-    if (shared.empty()) GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+    if (shared.empty())
+        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
     std::string dir = shared + "/scenes/original/renders/";
     auto cmds = readFile(dir + "marble.cmds");
     ASSERT_TRUE(cmds);
@@ -295,7 +317,8 @@ TEST(OriginalMarble, SameBackgroundAndColoursWithOurOwnNoise) {
                 ++n;
             }
         ASSERT_GT(n, 2000u);
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c] / n, b[c] / n, 8.0) << "half " << half << " channel " << c;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(a[c] / n, b[c] / n, 8.0) << "half " << half << " channel " << c;
     }
 }
 

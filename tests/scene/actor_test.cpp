@@ -1,12 +1,11 @@
 // Actor tracks (spec 6.1) and the actor commands.
-#include <cmath>
-#include <sstream>
-
-#include <gtest/gtest.h>
-
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
 #include "math/keyframes.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs {
 namespace {
@@ -15,7 +14,9 @@ Key key(double from, double to, double value, bool spline = false) {
     return {from, to, glm::dvec3(value, 0, 0), spline};
 }
 
-double at(const std::vector<Key>& track, double t) { return trackValue(track, t).x; }
+double at(const std::vector<Key>& track, double t) {
+    return trackValue(track, t).x;
+}
 
 // The rule of spec 6.1, written again here from its text, for random tracks.
 double specRule(const std::vector<Key>& track, double t) {
@@ -133,11 +134,14 @@ Compiled compile(const std::string& text) {
 }
 
 TEST(ActorCommands, KeysAndBindings) {
-    Compiled c = compile("NEWACTOR spin <1,2,3> <0,90,0> <1,1,2>\nPOSITION 0 5 <4,5,6>\nALIGNMENT 1 2 <0,0,45> SPLINE\n"
-                         "SIZE 0 1 <2,2,2> linear\nNEWSURFACE s\nIMTEXTURE checker.itx ACTOR spin\n"
-                         "SPHERE s <0,0,0> 1 ACTOR=spin\nSPHERE s <5,0,0> 1\nTRIANGLE s <0,0,0> <1,0,0> <0,1,0> ACTOR spin\n"
-                         "PLANE s ACTOR spin\nPOINTLIGHT <0,5,0> ACTOR spin\nSPOTLIGHT <0,5,0> LOOKP_ACTOR spin\n"
-                         "SETCAMERA <0,0,-10> POSACTOR spin VIEWACTOR spin\nSTARTRENDER FROM 0 TO 1\n");
+    Compiled c = compile(
+        "NEWACTOR spin <1,2,3> <0,90,0> <1,1,2>\nPOSITION 0 5 <4,5,6>\nALIGNMENT 1 2 <0,0,45> "
+        "SPLINE\n"
+        "SIZE 0 1 <2,2,2> linear\nNEWSURFACE s\nIMTEXTURE checker.itx ACTOR spin\n"
+        "SPHERE s <0,0,0> 1 ACTOR=spin\nSPHERE s <5,0,0> 1\nTRIANGLE s <0,0,0> <1,0,0> <0,1,0> "
+        "ACTOR spin\n"
+        "PLANE s ACTOR spin\nPOINTLIGHT <0,5,0> ACTOR spin\nSPOTLIGHT <0,5,0> LOOKP_ACTOR spin\n"
+        "SETCAMERA <0,0,-10> POSACTOR spin VIEWACTOR spin\nSTARTRENDER FROM 0 TO 1\n");
     ASSERT_TRUE(c.program);
     const scene::Scene& s = c.program->scenes[0];
     ASSERT_EQ(s.actors.size(), 1u);

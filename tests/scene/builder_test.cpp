@@ -1,12 +1,11 @@
-#include <cmath>
-#include <sstream>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
-
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
 #include "scene/builder.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs::scene {
 namespace {
@@ -111,9 +110,10 @@ TEST(Builder, GlobalCommandsPositionalAndKeyword) {
 }
 
 TEST(Builder, StartRenderArguments) {
-    Program p = ok("SETSCREEN 100 50\n" + kBase +
-                   "STARTRENDER QUICK DEPTH 5 FROM 1 TO 2 LEFT 10 TOP 5 RIGHT 200 BOTTOM 20 MINOBJECTS=7 "
-                   "HYPERSTEP .5\nSTARTRENDER\nSTARTRENDER DEPTH=2\n");
+    Program p =
+        ok("SETSCREEN 100 50\n" + kBase +
+           "STARTRENDER QUICK DEPTH 5 FROM 1 TO 2 LEFT 10 TOP 5 RIGHT 200 BOTTOM 20 MINOBJECTS=7 "
+           "HYPERSTEP .5\nSTARTRENDER\nSTARTRENDER DEPTH=2\n");
     ASSERT_EQ(p.jobs.size(), 3u);
     const Job& j = p.jobs[0];
     EXPECT_TRUE(j.quick);
@@ -136,9 +136,10 @@ TEST(Builder, StartRenderArguments) {
 }
 
 TEST(Builder, JobsSnapshotTheSceneAsItStood) {
-    Program p = ok(kBase + "STARTRENDER\nSAVEPIC a.png\nSETCAMERA <0,0,-20>\nSTARTRENDER\nSAVEPIC b.tga\n"
-                           "SPHERE s <3,0,0> 1\nSTARTRENDER\nSAVEPIC c.iff\nSAVEPIC c.png FORMAT=ILBM\n"
-                           "CLEANUP\nNEWSURFACE t\nSTARTRENDER\n");
+    Program p =
+        ok(kBase + "STARTRENDER\nSAVEPIC a.png\nSETCAMERA <0,0,-20>\nSTARTRENDER\nSAVEPIC b.tga\n"
+                   "SPHERE s <3,0,0> 1\nSTARTRENDER\nSAVEPIC c.iff\nSAVEPIC c.png FORMAT=ILBM\n"
+                   "CLEANUP\nNEWSURFACE t\nSTARTRENDER\n");
     ASSERT_EQ(p.jobs.size(), 4u);
     EXPECT_EQ(p.jobs[0].scene, p.jobs[1].scene) << "only the camera changed";
     EXPECT_EQ(p.jobs[1].camera.position, glm::vec3(0, 0, -20));
@@ -157,8 +158,10 @@ TEST(Builder, JobsSnapshotTheSceneAsItStood) {
 }
 
 TEST(Builder, CleanupResetsEverything) {
-    Program p = ok("SETSCREEN 20 10\nSETWORLD [1,1,1] RANDJIT FOGLEN 3\nSETCAMERA <1,1,1>\n" + kBase +
-                   "POINTLIGHT <0,0,0>\nSTARTRENDER DEPTH 6 MINOBJECTS 9\nCLEANUP\nNEWSURFACE s\nSTARTRENDER\n");
+    Program p =
+        ok("SETSCREEN 20 10\nSETWORLD [1,1,1] RANDJIT FOGLEN 3\nSETCAMERA <1,1,1>\n" + kBase +
+           "POINTLIGHT <0,0,0>\nSTARTRENDER DEPTH 6 MINOBJECTS 9\nCLEANUP\nNEWSURFACE "
+           "s\nSTARTRENDER\n");
     ASSERT_EQ(p.jobs.size(), 2u);
     const Job& j = p.jobs[1];
     EXPECT_EQ(j.width, 128u);
@@ -173,9 +176,10 @@ TEST(Builder, CleanupResetsEverything) {
 }
 
 TEST(Builder, SurfaceAttributes) {
-    Program p = ok("NEWSURFACE glass BRIGHT\nAMBIENT [1,2,3]\nDIFFUSE [4,5,6]\nSPECULAR [7,8,9]\n"
-                   "DIFFTRANS [10,11,12]\nSPECTRANS [13,14,15]\nREFLECT [16,17,18]\nTRANSPAR [19,20,21]\n"
-                   "REFEXP 5\nTRANSEXP 6\nTRANSLUC 0.5\nREFRINDEX 1.33\nFOGLEN 7\nSTARTRENDER\n");
+    Program p =
+        ok("NEWSURFACE glass BRIGHT\nAMBIENT [1,2,3]\nDIFFUSE [4,5,6]\nSPECULAR [7,8,9]\n"
+           "DIFFTRANS [10,11,12]\nSPECTRANS [13,14,15]\nREFLECT [16,17,18]\nTRANSPAR [19,20,21]\n"
+           "REFEXP 5\nTRANSEXP 6\nTRANSLUC 0.5\nREFRINDEX 1.33\nFOGLEN 7\nSTARTRENDER\n");
     const Surface& s = p.scenes[0].surfaces[0];
     EXPECT_EQ(s.name, "glass");
     EXPECT_TRUE(s.bright);
@@ -194,7 +198,8 @@ TEST(Builder, SurfaceAttributes) {
 }
 
 TEST(Builder, SurfaceNamesAreCaseSensitiveAndAttributesActOnTheCurrentOne) {
-    Program p = ok("NEWSURFACE a\nNEWSURFACE A\nDIFFUSE [255,0,0]\nSPHERE a <0,0,0> 1\nSPHERE A <0,0,0> 2\nSTARTRENDER\n");
+    Program p = ok("NEWSURFACE a\nNEWSURFACE A\nDIFFUSE [255,0,0]\nSPHERE a <0,0,0> 1\nSPHERE A "
+                   "<0,0,0> 2\nSTARTRENDER\n");
     const Scene& s = p.scenes[0];
     ASSERT_EQ(s.surfaces.size(), 2u);
     EXPECT_EQ(s.surfaces[0].diffuse, glm::vec3(1));
@@ -224,10 +229,11 @@ TEST(Builder, Objects) {
 }
 
 TEST(Builder, Lights) {
-    Program p = ok(kBase + "POINTLIGHT <1,2,3>\nPOINTLIGHT <0,0,0> [255,0,510] 2 SHADOW FALLOFF 100 NOSTAR\n"
-                           "SPOTLIGHT <0,10,0> LOOKPOINT <0,0,0>\n"
-                           "SPOTLIGHT <0,10,0> [255,255,255] <0,0,0> 30 FALLOFFRADIUS 0.5\n"
-                           "DIRECTIONALLIGHT <0,10,0> <0,-2,0>\nSTARTRENDER\n");
+    Program p = ok(
+        kBase + "POINTLIGHT <1,2,3>\nPOINTLIGHT <0,0,0> [255,0,510] 2 SHADOW FALLOFF 100 NOSTAR\n"
+                "SPOTLIGHT <0,10,0> LOOKPOINT <0,0,0>\n"
+                "SPOTLIGHT <0,10,0> [255,255,255] <0,0,0> 30 FALLOFFRADIUS 0.5\n"
+                "DIRECTIONALLIGHT <0,10,0> <0,-2,0>\nSTARTRENDER\n");
     const auto& l = p.scenes[0].lights;
     ASSERT_EQ(l.size(), 5u);
     EXPECT_EQ(l[0].kind, LightKind::Point);
@@ -248,7 +254,8 @@ TEST(Builder, Lights) {
 }
 
 TEST(Builder, DegenerateTrianglesAreDroppedWithWarning4) {
-    Compiled c = compile("NEWSURFACE s\nTRIANGLE s <0,0,0> <1,1,1> <2,2,2>\nTRIANGLE s <0,0,0> <0,0,0> <0,1,0>\nSTARTRENDER\n");
+    Compiled c = compile("NEWSURFACE s\nTRIANGLE s <0,0,0> <1,1,1> <2,2,2>\nTRIANGLE s <0,0,0> "
+                         "<0,0,0> <0,1,0>\nSTARTRENDER\n");
     ASSERT_TRUE(c.program) << c.messages;
     EXPECT_TRUE(c.program->scenes[0].group.triangles.empty());
     ASSERT_EQ(c.diagnostics.size(), 2u);

@@ -1,11 +1,10 @@
 // Text-driven diagnostics tests: each diagnostics/NAME.ray compiles to exactly the messages in
 // diagnostics/NAME.expected. A new bug becomes a new small input file.
-#include <filesystem>
-
-#include <gtest/gtest.h>
-
 #include "base/files.h"
 #include "test_support.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {

@@ -1,12 +1,11 @@
 // INCLUDE and INCLUDEPATH of the plain command form.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
-
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs {
 namespace {
@@ -16,13 +15,16 @@ namespace fs = std::filesystem;
 class Include : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rs_include_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("rs_include_" + std::to_string(getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "lib" / "deeper");
     }
     void TearDown() override { fs::remove_all(dir_); }
-    void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+    void write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+    }
 
     struct Result {
         std::optional<scene::Program> program;
@@ -43,7 +45,8 @@ class Include : public ::testing::Test {
 };
 
 TEST_F(Include, NestedFilesRunInPlaceAndAreListed) {
-    write("main.ray", "INCLUDE lib/surfaces.ray\nSPHERE red <0,0,0> 1\nINCLUDEPATH lib/deeper\nINCLUDE more.ray\nSTARTRENDER\n");
+    write("main.ray", "INCLUDE lib/surfaces.ray\nSPHERE red <0,0,0> 1\nINCLUDEPATH "
+                      "lib/deeper\nINCLUDE more.ray\nSTARTRENDER\n");
     write("lib/surfaces.ray", "// surfaces\nNEWSURFACE red\nINCLUDE colour.ray\n");
     write("lib/colour.ray", "DIFFUSE [255,0,0]\n");
     write("lib/deeper/more.ray", "SPHERE red <2,0,0> 1\n");
@@ -79,7 +82,8 @@ TEST_F(Include, MissingCyclicAndTooDeep) {
     EXPECT_NE(cycle.messages.find("includes itself"), std::string::npos) << cycle.messages;
 
     // A chain of twelve distinct files goes past the limit of ten.
-    for (int i = 0; i < 12; ++i) write("d" + std::to_string(i) + ".ray", "INCLUDE d" + std::to_string(i + 1) + ".ray\n");
+    for (int i = 0; i < 12; ++i)
+        write("d" + std::to_string(i) + ".ray", "INCLUDE d" + std::to_string(i + 1) + ".ray\n");
     write("d12.ray", "NEWSURFACE s\n");
     Result deep = compile("d0.ray");
     ASSERT_FALSE(deep.program);

@@ -1,14 +1,13 @@
 // IMTEXTURE, BRUSH, SETWORLD BACKDROP/REFLMAP in the builder, and the file search rule.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
-
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
 #include "image/image.h"
 #include "scene/search.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs::scene {
 namespace {
@@ -38,8 +37,9 @@ Compiled compileAt(const std::string& path, const std::string& text) {
 class TextureCommands : public ::testing::Test {
   protected:
     void SetUp() override {
-        root_ = fs::temp_directory_path() / ("rs_tex_" + std::to_string(getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        root_ = fs::temp_directory_path() /
+                ("rs_tex_" + std::to_string(getpid()) + "_" +
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(root_);
         fs::create_directories(root_ / "scripts");
         fs::create_directories(root_ / "brushes" / "more");
@@ -84,7 +84,8 @@ TEST_F(TextureCommands, ImTextureErrors) {
     ASSERT_FALSE(c.program);
     ASSERT_GE(c.diagnostics.size(), 3u);
     EXPECT_EQ(c.diagnostics[0].code, err::kTextureOpen);
-    EXPECT_NE(c.diagnostics[0].message.find("checker, linear, radial, wood, marble, bump, stars, fire, hurricane"),
+    EXPECT_NE(c.diagnostics[0].message.find(
+                  "checker, linear, radial, wood, marble, bump, stars, fire, hurricane"),
               std::string::npos)
         << c.diagnostics[0].message;
     EXPECT_EQ(c.diagnostics[1].code, err::kVector) << "a zero axis length";
@@ -92,11 +93,12 @@ TEST_F(TextureCommands, ImTextureErrors) {
 }
 
 TEST_F(TextureCommands, BrushFoundOnTheAmigaBrushPathAndEmbeddedOnce) {
-    Compiled c = compileAt(script(), "BRUSHPATH /brushes;/brushes/more\nNEWSURFACE s\n"
-                                     "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "BRUSH other.png reflect wrapxy <1,0,0> <0,0,0> <.1,.1,.1> SOFT REPEAT MIRROR\n"
-                                     "NEWSURFACE t\nBRUSH pic.png FILTER WRAPY <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "SETWORLD [0,0,0] BACKDROP=pic.png REFLMAP other.png\nSTARTRENDER\n");
+    Compiled c = compileAt(
+        script(), "BRUSHPATH /brushes;/brushes/more\nNEWSURFACE s\n"
+                  "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
+                  "BRUSH other.png reflect wrapxy <1,0,0> <0,0,0> <.1,.1,.1> SOFT REPEAT MIRROR\n"
+                  "NEWSURFACE t\nBRUSH pic.png FILTER WRAPY <0,0,0> <0,0,0> <1,1,1>\n"
+                  "SETWORLD [0,0,0] BACKDROP=pic.png REFLMAP other.png\nSTARTRENDER\n");
     ASSERT_TRUE(c.program) << c.messages;
     const Program& p = *c.program;
     ASSERT_EQ(p.pictures.size(), 2u) << "one picture per file";
@@ -108,7 +110,8 @@ TEST_F(TextureCommands, BrushFoundOnTheAmigaBrushPathAndEmbeddedOnce) {
     EXPECT_EQ(s[0].brushes[1].picture, 1u);
     EXPECT_EQ(s[0].brushes[1].mapping.type, texture::BrushType::Reflect);
     EXPECT_EQ(s[0].brushes[1].mapping.wrap, texture::BrushWrap::WrapXY);
-    EXPECT_TRUE(s[0].brushes[1].mapping.soft && s[0].brushes[1].mapping.repeat && s[0].brushes[1].mapping.mirror);
+    EXPECT_TRUE(s[0].brushes[1].mapping.soft && s[0].brushes[1].mapping.repeat &&
+                s[0].brushes[1].mapping.mirror);
     EXPECT_EQ(s[1].brushes[0].picture, 0u);
     EXPECT_EQ(p.jobs[0].world.backdrop, 0u);
     EXPECT_EQ(p.jobs[0].world.reflectionMap, 1u);
@@ -117,19 +120,21 @@ TEST_F(TextureCommands, BrushFoundOnTheAmigaBrushPathAndEmbeddedOnce) {
 }
 
 TEST_F(TextureCommands, BrushErrors) {
-    Compiled c = compileAt(script(), "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\nNEWSURFACE s\n"
-                                     "BRUSH pic.png SHINY FLAT <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "BRUSH pic.png COLOR TWIST <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "BRUSH nowhere.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "BRUSHPATH /brushes\nBRUSH broken.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
-                                     "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0>\n"
-                                     "SETWORLD [0,0,0] BACKDROP gone.png\n");
+    Compiled c = compileAt(
+        script(), "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\nNEWSURFACE s\n"
+                  "BRUSH pic.png SHINY FLAT <0,0,0> <0,0,0> <1,1,1>\n"
+                  "BRUSH pic.png COLOR TWIST <0,0,0> <0,0,0> <1,1,1>\n"
+                  "BRUSH nowhere.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
+                  "BRUSHPATH /brushes\nBRUSH broken.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\n"
+                  "BRUSH pic.png COLOR FLAT <0,0,0> <0,0,0>\n"
+                  "SETWORLD [0,0,0] BACKDROP gone.png\n");
     ASSERT_FALSE(c.program);
     std::vector<int> codes;
     for (const Diagnostic& d : c.diagnostics)
         if (d.severity == Severity::Error) codes.push_back(d.code);
     EXPECT_EQ(codes, (std::vector<int>{err::kSurfaceUndefined, err::kBrushType, err::kBrushWrap,
-                                       err::kBrushOpen, err::kPictureRead, err::kSyntax, err::kPictureOpen}))
+                                       err::kBrushOpen, err::kPictureRead, err::kSyntax,
+                                       err::kPictureOpen}))
         << c.messages;
     EXPECT_NE(c.messages.find("looked for nowhere.png"), std::string::npos) << c.messages;
 }
@@ -141,8 +146,11 @@ TEST(Search, AmigaPaths) {
     EXPECT_EQ(amigaToPosix("plain/name.png"), "plain/name.png");
     EXPECT_EQ(amigaToPosix("imagine:textures"), std::nullopt);
     auto c = searchCandidates("/tex/a.png", "scripts", {"/brushes"});
-    std::vector<std::string> expected{"/tex/a.png", "../tex/a.png", "scripts/../tex/a.png",
-                                      "/brushes/../tex/a.png", "../brushes/../tex/a.png",
+    std::vector<std::string> expected{"/tex/a.png",
+                                      "../tex/a.png",
+                                      "scripts/../tex/a.png",
+                                      "/brushes/../tex/a.png",
+                                      "../brushes/../tex/a.png",
                                       "scripts/../brushes/../tex/a.png"};
     EXPECT_EQ(c, expected);
     auto d = searchCandidates("a.png", ".", {"pics", "/up"});

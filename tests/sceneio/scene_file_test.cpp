@@ -1,10 +1,9 @@
-#include <sstream>
-
-#include <gtest/gtest.h>
-
 #include "sceneio/dump.h"
 #include "sceneio/scene_file.h"
 #include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs {
 namespace {
@@ -44,7 +43,8 @@ std::vector<uint8_t> compiledBytes() {
     return {b.begin(), b.end()};
 }
 
-std::string dumpText(std::span<const uint8_t> bytes, sceneio::DumpFormat f = sceneio::DumpFormat::Text) {
+std::string dumpText(std::span<const uint8_t> bytes,
+                     sceneio::DumpFormat f = sceneio::DumpFormat::Text) {
     std::ostringstream out;
     sceneio::dump(bytes, f, out);
     return out.str();
@@ -55,14 +55,32 @@ TEST(SceneFile, DumpShowsEveryFieldStably) {
     ASSERT_FALSE(bytes.empty());
     std::string text = dumpText(bytes);
     for (const std::string& expected : std::initializer_list<std::string>{
-             "format_version: " + std::to_string(sceneio::kFormatVersion), "source: \"test.ray\"", "scenes: 1", "surfaces: 2", "name: \"floor\"",
-          "diffuse: {x: 0.784313738, y: 0.784313738, z: 0.784313738}", "refrindex: 1.39999998",
-          "kind: \"Spot\"", "cos_angle: 0.866025388", "spheres: 3",
-          "[0]: {center: {x: 0, y: 1, z: 0}, radius: 1, surface: 1}", "triangles: 2",
-          "surface_flags: 2147483649", "octree_depth: 3", "built: true", "jobs: 1", "width: 16",
-          "fog_length: 40", "name: \"small.png\"", "format: \"Png\"", "actors: 1", "name: \"hop\"",
-          "spline: true", "plane_actors: 2"})
-        EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "\n" << text;
+             "format_version: " + std::to_string(sceneio::kFormatVersion),
+             "source: \"test.ray\"",
+             "scenes: 1",
+             "surfaces: 2",
+             "name: \"floor\"",
+             "diffuse: {x: 0.784313738, y: 0.784313738, z: 0.784313738}",
+             "refrindex: 1.39999998",
+             "kind: \"Spot\"",
+             "cos_angle: 0.866025388",
+             "spheres: 3",
+             "[0]: {center: {x: 0, y: 1, z: 0}, radius: 1, surface: 1}",
+             "triangles: 2",
+             "surface_flags: 2147483649",
+             "octree_depth: 3",
+             "built: true",
+             "jobs: 1",
+             "width: 16",
+             "fog_length: 40",
+             "name: \"small.png\"",
+             "format: \"Png\"",
+             "actors: 1",
+             "name: \"hop\"",
+             "spline: true",
+             "plane_actors: 2"})
+        EXPECT_NE(text.find(expected), std::string::npos) << "missing: " << expected << "\n"
+                                                          << text;
     EXPECT_EQ(text, dumpText(compiledBytes())) << "the same script dumps to the same text";
 }
 
@@ -70,7 +88,8 @@ TEST(SceneFile, JsonDumpIsValidLookingJson) {
     std::string json = dumpText(compiledBytes(), sceneio::DumpFormat::Json);
     ASSERT_FALSE(json.empty());
     EXPECT_EQ(json.front(), '{');
-    EXPECT_NE(json.find("\"format_version\": " + std::to_string(sceneio::kFormatVersion)), std::string::npos);
+    EXPECT_NE(json.find("\"format_version\": " + std::to_string(sceneio::kFormatVersion)),
+              std::string::npos);
     EXPECT_NE(json.find("\"spheres\": ["), std::string::npos);
     EXPECT_NE(json.find("\"kind\": \"Spot\""), std::string::npos);
     int depth = 0;

@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
-
 #include "base/error_codes.h"
 #include "script/plain.h"
 #include "script/readargs.h"
+
+#include <gtest/gtest.h>
 
 namespace rs {
 namespace {
@@ -49,7 +49,8 @@ TEST(SplitItems, QuotesAndEscapes) {
 }
 
 TEST(SplitItems, VectorsAndColoursMayHoldBlanks) {
-    EXPECT_EQ(texts("SPHERE s < 1, 2, 3 > 4"), (std::vector<std::string>{"SPHERE", "s", "< 1, 2, 3 >", "4"}));
+    EXPECT_EQ(texts("SPHERE s < 1, 2, 3 > 4"),
+              (std::vector<std::string>{"SPHERE", "s", "< 1, 2, 3 >", "4"}));
     EXPECT_EQ(texts("DIFFUSE [ 1, 2, 3 ]"), (std::vector<std::string>{"DIFFUSE", "[ 1, 2, 3 ]"}));
     EXPECT_EQ(texts("X POS=<1, 2, 3> Y"), (std::vector<std::string>{"X", "POS=<1, 2, 3>", "Y"}));
     EXPECT_EQ(texts(R"(X NAME="a b" Y)"), (std::vector<std::string>{"X", "NAME=a b", "Y"}));
@@ -174,7 +175,8 @@ TEST(Values, BadFormats) {
 
 TEST(Numbers, RealFormats) {
     float f;
-    for (const char* ok : {"1", "-1", "+2.5", ".5", "5.", "1e3", "1E-3", "-0"}) EXPECT_TRUE(parseReal(ok, f)) << ok;
+    for (const char* ok : {"1", "-1", "+2.5", ".5", "5.", "1e3", "1E-3", "-0"})
+        EXPECT_TRUE(parseReal(ok, f)) << ok;
     for (const char* bad : {"", ".", "e3", "1e", "inf", "nan", "0x1", "1.2.3", "1,5", "1e99"})
         EXPECT_FALSE(parseReal(bad, f)) << bad;
 }

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdint>
-
 #include <glm/glm.hpp>
 
 namespace rs::test {
@@ -14,7 +13,8 @@ struct SpecCamera {
     double length;
     uint32_t width, height;
 
-    SpecCamera(glm::dvec3 pos, glm::dvec3 look, glm::dvec3 up, double fx, double fy, uint32_t w, uint32_t h)
+    SpecCamera(glm::dvec3 pos, glm::dvec3 look, glm::dvec3 up, double fx, double fy, uint32_t w,
+               uint32_t h)
         : eye(pos), dir(look - pos), width(w), height(h) {
         length = glm::length(dir);
         forward = dir / length;

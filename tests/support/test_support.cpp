@@ -1,12 +1,11 @@
 #include "test_support.h"
 
-#include <filesystem>
-#include <sstream>
-
-#include <gtest/gtest.h>
-
 #include "compiler/compiler.h"
 #include "render/renderer.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace rs::test {
 
@@ -56,7 +55,8 @@ Image renderScript(const std::string& script) {
 
 std::string pixelText(const Image& image, uint32_t x, uint32_t y) {
     const uint8_t* p = image.pixel(x, y);
-    return "[" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) + "]";
+    return "[" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) +
+           "]";
 }
 
 } // namespace rs::test

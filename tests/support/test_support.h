@@ -2,11 +2,11 @@
 // reference material.
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include "image/image.h"
 #include "sceneio/scene_file.h"
+
+#include <optional>
+#include <string>
 
 namespace rs::test {
 

@@ -1,18 +1,16 @@
 // The three tools as a user runs them: exit codes, messages, atomic outputs, and pictures that
 // agree across formats and thread counts.
-#include <sys/wait.h>
+#include "base/files.h"
+#include "image/compare.h"
+#include "image/image.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
-
-#include "base/files.h"
-#include "image/compare.h"
-#include "image/image.h"
+#include <sys/wait.h>
 
 namespace rs {
 namespace {
@@ -42,8 +40,9 @@ Result run(const std::string& command) {
 class Cli : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rs_cli_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("rs_cli_" + std::to_string(getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -56,7 +55,8 @@ class Cli : public ::testing::Test {
     }
     std::vector<std::string> files() const {
         std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(dir_))
+            names.push_back(e.path().filename().string());
         std::sort(names.begin(), names.end());
         return names;
     }
@@ -116,7 +116,8 @@ TEST_F(Cli, CompileErrorsAreLocatedAndLeaveNoFile) {
 }
 
 TEST_F(Cli, CommandsPrintsTheCommandStream) {
-    std::string script = write("s.ray", "// comment\nNEWSURFACE s   // trailing\n\nSPHERE s <0,0,0> 1\n");
+    std::string script =
+        write("s.ray", "// comment\nNEWSURFACE s   // trailing\n\nSPHERE s <0,0,0> 1\n");
     Result r = run(kRsc + " --commands " + script);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "NEWSURFACE s\nSPHERE s <0,0,0> 1\n");
@@ -127,13 +128,15 @@ TEST_F(Cli, RenderEveryJobToItsSavepicNames) {
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
     Result list = run(kRsrun + " " + path("scene.rsb") + " --list");
     EXPECT_EQ(list.status, 0);
-    EXPECT_EQ(list.out, "job 0: 40x30 time 0:0 scene 0 -> out.png (PNG) -> out.iff (ILBM) -> out.tga (TGA)\n"
-                        "job 1: 40x30 time 0:0 quick scene 0 -> quick.png (PNG)\n");
+    EXPECT_EQ(list.out,
+              "job 0: 40x30 time 0:0 scene 0 -> out.png (PNG) -> out.iff (ILBM) -> out.tga (TGA)\n"
+              "job 1: 40x30 time 0:0 quick scene 0 -> quick.png (PNG)\n");
     fs::create_directories(path("pictures"));
     Result r = run(kRsrun + " " + path("scene.rsb") + " -C " + path("pictures") + " --stats");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.err.find("rays/s"), std::string::npos) << "--stats prints on stderr";
-    EXPECT_EQ(r.err.find("elapsed"), std::string::npos) << "no progress line when stderr is not a terminal";
+    EXPECT_EQ(r.err.find("elapsed"), std::string::npos)
+        << "no progress line when stderr is not a terminal";
     for (const char* name : {"out.png", "out.iff", "out.tga", "quick.png"})
         EXPECT_TRUE(fs::exists(path("pictures/") + name)) << name;
     auto png = readImage(path("pictures/out.png"));
@@ -150,7 +153,8 @@ TEST_F(Cli, RenderEveryJobToItsSavepicNames) {
 }
 
 TEST_F(Cli, IlbmOutputReadsBackThroughNetpbm) {
-    if (run("command -v ilbmtoppm").status != 0) GTEST_SKIP() << "netpbm's ilbmtoppm is not installed";
+    if (run("command -v ilbmtoppm").status != 0)
+        GTEST_SKIP() << "netpbm's ilbmtoppm is not installed";
     std::string script = write("scene.ray", kScene);
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
     ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " -C " + dir_.string()).status, 0);
@@ -165,10 +169,15 @@ TEST_F(Cli, IlbmOutputReadsBackThroughNetpbm) {
 TEST_F(Cli, OneThreadRendersTheSamePixelsAsAll) {
     std::string script = write("scene.ray", kScene);
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
-    ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " --job 0 --threads 1 -o " + path("one.png")).status, 0);
+    ASSERT_EQ(
+        run(kRsrun + " " + path("scene.rsb") + " --job 0 --threads 1 -o " + path("one.png")).status,
+        0);
     ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " --job 0 -o " + path("all.png")).status, 0);
-    ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " --job 0 --threads 7 -o " + path("seven.png")).status, 0);
-    auto one = readImage(path("one.png")), all = readImage(path("all.png")), seven = readImage(path("seven.png"));
+    ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " --job 0 --threads 7 -o " + path("seven.png"))
+                  .status,
+              0);
+    auto one = readImage(path("one.png")), all = readImage(path("all.png")),
+         seven = readImage(path("seven.png"));
     ASSERT_TRUE(one && all && seven);
     EXPECT_EQ(one->pixels, all->pixels);
     EXPECT_EQ(one->pixels, seven->pixels);
@@ -182,7 +191,8 @@ TEST_F(Cli, RsrunRefusesBadFilesAndBadRequests) {
     std::string script = write("scene.ray", kScene);
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
     EXPECT_EQ(run(kRsrun + " " + path("scene.rsb") + " --job 5").status, 2);
-    EXPECT_EQ(run(kRsrun + " " + path("scene.rsb") + " -o " + path("x.png")).status, 2) << "two jobs: -o needs --job";
+    EXPECT_EQ(run(kRsrun + " " + path("scene.rsb") + " -o " + path("x.png")).status, 2)
+        << "two jobs: -o needs --job";
     Result ext = run(kRsrun + " " + path("scene.rsb") + " --job 0 -o " + path("x.unknown"));
     EXPECT_EQ(ext.status, 1);
     EXPECT_NE(ext.err.find("extension"), std::string::npos);

@@ -1,16 +1,14 @@
 // The 24 original example scripts (and the two Scenario ones), unmodified, through rsc: every
 // one prints its command stream; those whose features and files exist compile to a scene file;
 // the others fail with a located error that names what is missing.
-#include <sys/wait.h>
-
-#include <filesystem>
-#include <map>
-#include <set>
-
-#include <gtest/gtest.h>
-
 #include "base/files.h"
 #include "image/image.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <map>
+#include <set>
+#include <sys/wait.h>
 
 namespace rs {
 namespace {
@@ -23,9 +21,12 @@ struct Outcome {
 };
 
 Outcome runRsc(const std::string& args) {
-    std::string errFile = (fs::temp_directory_path() / ("rs_orig_err_" + std::to_string(getpid()))).string();
-    int raw = std::system((std::string(RSC_PATH) + " " + args + " >/dev/null 2>" + errFile).c_str());
-    Outcome o{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(errFile).ok() ? *readFile(errFile) : ""};
+    std::string errFile =
+        (fs::temp_directory_path() / ("rs_orig_err_" + std::to_string(getpid()))).string();
+    int raw =
+        std::system((std::string(RSC_PATH) + " " + args + " >/dev/null 2>" + errFile).c_str());
+    Outcome o{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1,
+              readFile(errFile).ok() ? *readFile(errFile) : ""};
     fs::remove(errFile);
     return o;
 }
@@ -38,7 +39,9 @@ std::string arexxDir() {
 
 TEST(OriginalScripts, EveryScriptPrintsItsCommandStream) {
     std::string dir = arexxDir();
-    if (dir.empty()) GTEST_SKIP() << "the original scripts (" << RS_SHARED_DIR << "/scenes/original/arexx) are absent";
+    if (dir.empty())
+        GTEST_SKIP() << "the original scripts (" << RS_SHARED_DIR
+                     << "/scenes/original/arexx) are absent";
     int scripts = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
         ++scripts;
@@ -111,10 +114,13 @@ TEST(OriginalScripts, TheCompilingOnesRenderWithTheRexxFrontEnd) {
     fs::create_directories(out);
     int rendered = 0;
     for (const auto& [name, expected] : kExpected) {
-        if (!expected.empty() || fs::path(name).extension() != ".ray" || name == "default.ray") continue;
+        if (!expected.empty() || fs::path(name).extension() != ".ray" || name == "default.ray")
+            continue;
         std::string rsb = (out / (name + ".rsb")).string();
         ASSERT_EQ(runRsc("'" + dir + "/" + name + "' -o '" + rsb + "'").status, 0) << name;
-        int raw = std::system((std::string(RSRUN_PATH) + " '" + rsb + "' -C '" + out.string() + "' --quiet 2>/dev/null").c_str());
+        int raw = std::system((std::string(RSRUN_PATH) + " '" + rsb + "' -C '" + out.string() +
+                               "' --quiet 2>/dev/null")
+                                  .c_str());
         ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << name;
         ++rendered;
     }
@@ -145,7 +151,8 @@ TEST(OriginalScripts, TheCompilingOnesRenderWithTheRexxFrontEnd) {
                     break;
                 }
         double fraction = double(off) / (ours->width * ours->height);
-        // marble has our own noise; only its background and colours agree (render_test checks those).
+        // marble has our own noise; only its background and colours agree (render_test checks
+        // those).
         if (std::string(name) != "marble") {
             EXPECT_LE(fraction, 0.02) << name;
         }

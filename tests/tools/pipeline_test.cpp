@@ -1,16 +1,14 @@
 // Animations from make: rsc --depfile, rsrun --makefile and --stamps, --time and --frames.
-#include <sys/wait.h>
+#include "base/files.h"
+#include "image/image.h"
 
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <set>
 #include <sstream>
+#include <sys/wait.h>
 #include <thread>
-
-#include <gtest/gtest.h>
-
-#include "base/files.h"
-#include "image/image.h"
 
 namespace rs {
 namespace {
@@ -25,18 +23,22 @@ struct Outcome {
 class Pipeline : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("rs_pipe_" + std::to_string(getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() /
+               ("rs_pipe_" + std::to_string(getpid()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& n) const { return (dir_ / n).string(); }
-    void write(const std::string& n, const std::string& text) const { std::ofstream(dir_ / n) << text; }
+    void write(const std::string& n, const std::string& text) const {
+        std::ofstream(dir_ / n) << text;
+    }
     // Runs a command line in the test's directory.
     Outcome run(const std::string& command) const {
         std::string out = path(".out"), err = path(".err");
-        int raw = std::system(("cd '" + dir_.string() + "' && (" + command + ") >" + out + " 2>" + err).c_str());
+        int raw = std::system(
+            ("cd '" + dir_.string() + "' && (" + command + ") >" + out + " 2>" + err).c_str());
         Outcome o;
         o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
         o.out = *readFile(out);
@@ -45,7 +47,8 @@ class Pipeline : public ::testing::Test {
     }
     static int count(const std::string& text, const std::string& what) {
         int n = 0;
-        for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+        for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+            ++n;
         return n;
     }
     // make compares times in whole seconds on some file systems; step past them.
@@ -77,7 +80,8 @@ TEST_F(Pipeline, DepfileListsExactlyTheFilesTheCompileRead) {
     ASSERT_GE(tokens.size(), 2u);
     EXPECT_EQ(tokens[0], "scene.rsb:");
     std::set<std::string> files(tokens.begin() + 1, tokens.end());
-    EXPECT_EQ(files, (std::set<std::string>{"scene.ray", "part.ray", "pic.png", "back.png", "obj.nff"}));
+    EXPECT_EQ(files,
+              (std::set<std::string>{"scene.ray", "part.ray", "pic.png", "back.png", "obj.nff"}));
     EXPECT_NE(d.find("\npart.ray:\n"), std::string::npos) << d;
 }
 
@@ -87,7 +91,8 @@ TEST_F(Pipeline, TouchingADependencyRebuildsOnlyThatScene) {
     ASSERT_TRUE(writeImage(path("b.png"), pic, ImageFormat::Png));
     write("a.ray", "NEWSURFACE s\nBRUSH a.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\nSTARTRENDER\n");
     write("b.ray", "NEWSURFACE s\nBRUSH b.png COLOR FLAT <0,0,0> <0,0,0> <1,1,1>\nSTARTRENDER\n");
-    write("Makefile", "all: a.rsb b.rsb\n%.rsb: %.ray\n\t" + kRsc + " -q $< -o $@ --depfile $*.d\n-include a.d b.d\n");
+    write("Makefile", "all: a.rsb b.rsb\n%.rsb: %.ray\n\t" + kRsc +
+                          " -q $< -o $@ --depfile $*.d\n-include a.d b.d\n");
     ASSERT_EQ(run("make").status, 0);
     EXPECT_EQ(count(run("make -n").out, "rsc"), 0) << "nothing to do";
     nextSecond();
@@ -115,13 +120,17 @@ SAVEPIC out/f2.png
 
 TEST_F(Pipeline, MakeRendersEveryPictureAndAgainOnlyWhatChanged) {
     write("anim.ray", kThreeFrames);
-    write("Makefile", "all: pictures\nanim.rsb: anim.ray\n\t" + kRsc + " -q anim.ray -o anim.rsb\n"
-                      "anim.mk: anim.rsb\n\t" + kRsrun + " anim.rsb --makefile > anim.mk\n"
-                      "include anim.mk\npictures: $(ANIM_PICTURES)\n");
+    write("Makefile", "all: pictures\nanim.rsb: anim.ray\n\t" + kRsc +
+                          " -q anim.ray -o anim.rsb\n"
+                          "anim.mk: anim.rsb\n\t" +
+                          kRsrun +
+                          " anim.rsb --makefile > anim.mk\n"
+                          "include anim.mk\npictures: $(ANIM_PICTURES)\n");
     Outcome first = run("make -j2");
     ASSERT_EQ(first.status, 0) << first.out << first.err;
     EXPECT_EQ(count(first.out, "--job"), 3) << first.out;
-    for (const char* f : {"out/f0.png", "out/f1.png", "out/f2.png"}) EXPECT_TRUE(fs::exists(path(f))) << f;
+    for (const char* f : {"out/f0.png", "out/f1.png", "out/f2.png"})
+        EXPECT_TRUE(fs::exists(path(f))) << f;
     nextSecond();
     // Recompiling an unchanged script renders nothing again.
     run("touch anim.ray");
@@ -148,15 +157,16 @@ TEST_F(Pipeline, TimeAndFramesRenderAnyTime) {
     Outcome frames = run(kRsrun + " roll.rsb --frames 2-4 -o 'f%02d.png'");
     ASSERT_EQ(frames.status, 0) << frames.err;
     for (const char* f : {"f02.png", "f03.png", "f04.png"}) EXPECT_TRUE(fs::exists(path(f))) << f;
-    auto scripted = readImage(path("scripted.png")), t3 = readImage(path("t3.png")), f3 = readImage(path("f03.png")),
-         t75 = readImage(path("t75.png"));
+    auto scripted = readImage(path("scripted.png")), t3 = readImage(path("t3.png")),
+         f3 = readImage(path("f03.png")), t75 = readImage(path("t75.png"));
     ASSERT_TRUE(scripted && t3 && f3 && t75);
     EXPECT_EQ(t3->pixels, scripted->pixels) << "--time 3 is the scripted job's time";
     EXPECT_EQ(f3->pixels, scripted->pixels) << "frame 3 is time 3 (this job's shutter is empty)";
     EXPECT_NE(t75->pixels, scripted->pixels);
     EXPECT_EQ(run(kRsrun + " roll.rsb --time -1 -o x.png").status, 2);
     EXPECT_EQ(run(kRsrun + " roll.rsb --time 5:2 -o x.png").status, 2);
-    EXPECT_EQ(run(kRsrun + " roll.rsb --frames 2-4 -o plain.png").status, 2) << "needs a %d pattern";
+    EXPECT_EQ(run(kRsrun + " roll.rsb --frames 2-4 -o plain.png").status, 2)
+        << "needs a %d pattern";
     EXPECT_EQ(run(kRsrun + " roll.rsb --frames 4-2 -o 'f%d.png'").status, 2);
 }
 
