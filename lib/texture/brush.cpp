@@ -187,6 +187,20 @@ glm::dvec2 altitudeSlope(const BrushImageView& image, const PixelPosition& at) {
             bilinearRed(image, at.x, at.y + 1, at.fx, at.fy) - a};
 }
 
+Effects effects(BrushType type) {
+    switch (type) {
+    case BrushType::Filter:
+        return {true, false, true};
+    case BrushType::Altitude:
+        return {false, true, false};
+    case BrushType::Color:
+    case BrushType::Reflect:
+    case BrushType::Specular:
+        return {false, false, true};
+    }
+    return {true, true, true};
+}
+
 void applyBrush(const Brush& brush, const BrushImageView& image, const glm::vec3& hitWorld,
                 Patch& patch) {
     if (empty(image)) return;

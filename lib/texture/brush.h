@@ -76,6 +76,9 @@ glm::dvec2 altitudeSlope(const BrushImageView& image, const PixelPosition& at);
 // Nothing changes where the brush does not apply or the image is empty.
 void applyBrush(const Brush& brush, const BrushImageView& image, const glm::vec3& hitWorld,
                 Patch& patch);
+// What a brush of this type may do (texture::Effects): only FILTER raises transpar (to the
+// picture's colour), only ALTITUDE bends the normal.
+Effects effects(BrushType type);
 // The same at known image coordinates (e.g. from brushCoordinatesFromMapping).
 void applyBrushAt(const Brush& brush, const BrushImageView& image, glm::dvec2 uv, Patch& patch);
 

@@ -255,6 +255,35 @@ const Parameters& defaultParameters(Kind kind) {
     return kDefaults[static_cast<std::size_t>(kind)];
 }
 
+Effects effects(Kind kind, const Parameters& P) {
+    // A filter parameter only raises transpar when it is above zero: the blends' weights lie in
+    // [0, 1] (turbulence is clamped to [0, 1], linear's and radial's ramps and wood's power are
+    // too) or, for hurricane's |a|, give (1 − a)·value ≤ 0 beyond 1.
+    auto positive = [&](int slot) { // slot is 1-based
+        return P[slot - 1] > 0.0f || P[slot] > 0.0f || P[slot + 1] > 0.0f;
+    };
+    switch (kind) {
+    case Kind::Checker:
+    case Kind::Linear:
+    case Kind::Wood:
+    case Kind::Marble:
+        return {positive(7), false, true};
+    case Kind::Radial:
+        return {positive(9), false, true};
+    case Kind::Bump:
+        return {false, true, false};
+    case Kind::Stars:
+        return {positive(7), false, true};
+    case Kind::Fire:
+        return {P[14] != 0.0f, false, true}; // adds a filter of up to 1 at the flames' top
+    case Kind::Hurricane: {
+        unsigned mask = P[14] >= 1.0f ? static_cast<unsigned>(std::min(P[14], 7.0f)) : 0u;
+        return {(mask & 4u) != 0 && positive(7), false, mask != 0};
+    }
+    }
+    return {true, true, true};
+}
+
 unsigned parameterCount(Kind kind) {
     return kCounts[static_cast<std::size_t>(kind)];
 }

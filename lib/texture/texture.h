@@ -95,4 +95,16 @@ struct Patch {
 void apply(Kind kind, const Parameters& params, const TextureAxes& axes, const glm::vec3& hitWorld,
            Patch& patch);
 
+// What apply() may do to a surface, for the compiler to decide what each surface needs of the
+// renderer (lib/lower). `filter`: a transpar channel can come out above both zero and what came
+// in (false: every channel leaves at most max(its value, 0), or NaN); `normal`: the shading
+// normal can bend; `colour`: a colour attribute (diffuse, reflect, transpar, specular or
+// difftrans) can change.
+struct Effects {
+    bool filter = false;
+    bool normal = false;
+    bool colour = false;
+};
+Effects effects(Kind kind, const Parameters& params);
+
 } // namespace rs::texture
