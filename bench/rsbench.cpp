@@ -130,7 +130,8 @@ TraceTimes traceOurs(const fb::Scene& scene, const RaySet& rays, unsigned thread
                     render::TraceCounters c;
                     for (size_t i = range.begin(); i != range.end(); ++i)
                         blocked[i] = geometry.occluded(toRay(rays.shadow[i]), 0.0f,
-                                                       rays.shadow[i].tMax, {}, {}, c);
+                                                       rays.shadow[i].tMax, {}, {},
+                                                       c) == render::Occlusion::Blocked;
                 });
         });
         double t2 = now();
@@ -273,9 +274,13 @@ class Bench {
     void benchScene(BenchScene& b) {
         std::cerr << "rsbench: " << b.name << "\n";
         const scene::Group& g = b.program.scenes[0].group;
+        // The build is the lowering alone (welding, octree, list width); writing is apart.
         double t0 = now();
-        std::vector<uint8_t> bytes = serialize(b.program);
+        lower::Program lowered = lower::lower(b.program);
         double build = now() - t0;
+        t0 = now();
+        std::vector<uint8_t> bytes = serialize(lowered);
+        double writing = now() - t0;
         std::string rsb = dir_ + "/" + b.name + ".rsb";
         {
             std::ofstream f(rsb, std::ios::binary);
@@ -299,7 +304,8 @@ class Bench {
         std::string info = "depth " + std::to_string(stats.depth) + ", " +
                            fmt(stats.refsPerPrimitive) + " refs/prim, " +
                            std::to_string(stats.cells) + " cells, file " +
-                           fmt(bytes.size() / 1e6, 1) + " MB";
+                           fmt(bytes.size() / 1e6, 1) + " MB, written in " + fmt(writing, 3) +
+                           " s";
 
         ChildResult baseline = run({o_.self, "--child", "rays-only", "--rays", raysPath}, dir_,
                                    dir_ + "/" + b.name + ".baseline.log");

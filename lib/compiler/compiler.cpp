@@ -80,7 +80,11 @@ std::string makeDependencies(const std::string& target, const std::string& scrip
 }
 
 std::vector<uint8_t> serialize(const scene::Program& program) {
-    return sceneio::writeSceneFile(program, std::string("rsc ") + RS_VERSION_STRING);
+    return serialize(lower::lower(program));
+}
+
+std::vector<uint8_t> serialize(const lower::Program& lowered) {
+    return sceneio::writeSceneFile(lowered, std::string("rsc ") + RS_VERSION_STRING);
 }
 
 } // namespace rs

@@ -1,9 +1,11 @@
 // compiler: the whole of rsc as a library: script text → front end (REXX or plain commands)
-// → command stream → scene builder → scene model → scene file bytes.
+// → command stream → scene builder → scene model → lowering (lib/lower: welded groups, built
+// octrees, surface traits) → scene file bytes (lib/sceneio's writer, which only writes).
 #pragma once
 
 #include "base/diagnostics.h"
 #include "base/source.h"
+#include "lower/lower.h"
 #include "scene/model.h"
 #include "script/command.h"
 
@@ -44,7 +46,9 @@ std::optional<scene::Program> compileText(SourceManager& sources, const std::str
 std::string makeDependencies(const std::string& target, const std::string& script,
                              const std::vector<std::string>& dependencies);
 
-// The scene file bytes for a compiled program.
+// The scene file bytes for a compiled program: lowered, then written.
 std::vector<uint8_t> serialize(const scene::Program& program);
+// The scene file bytes for a program already lowered (lower::lower).
+std::vector<uint8_t> serialize(const lower::Program& lowered);
 
 } // namespace rs

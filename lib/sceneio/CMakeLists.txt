@@ -5,7 +5,7 @@ add_library(rs_sceneio STATIC
   reader.cpp
   writer.cpp
 )
-target_link_libraries(rs_sceneio PUBLIC rs_schema rs_scene rs_octree rs_base)
+target_link_libraries(rs_sceneio PUBLIC rs_schema rs_scene rs_lower rs_octree rs_base)
 
 add_library(rs_dump STATIC dump.cpp pipeline.cpp)
 target_link_libraries(rs_dump PUBLIC rs_schema_reflection rs_base)

@@ -3,6 +3,7 @@
 // octree work changes.
 #pragma once
 
+#include "lower/lower.h"
 #include "octree/octree.h"
 #include "scene/model.h"
 #include "schema/scene_generated.h"
@@ -16,13 +17,9 @@ inline fb::Vec3 toFb(const glm::vec3& v) {
     return fb::Vec3(v.x, v.y, v.z);
 }
 
-// The octree of a group for the scene's DEPTH (a cap when the script gave it, else the
-// compiler's choice) and MINOBJECTS.
-octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s);
-
-// Writes a group with its octree.
+// Writes a lowered group: its geometry and its octree, as lib/lower made them.
 flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
-                                          const scene::Group& g, const scene::Scene& s);
+                                          const lower::Group& group);
 
 // Collects the first problem found; the message says where it is.
 struct Checker {

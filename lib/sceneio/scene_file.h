@@ -1,9 +1,10 @@
-// sceneio: the compiled scene file (.rsb, schema/scene.fbs). rsc writes it from the scene
-// model, building each group's octree on the way; rsrun and rsdump map it read-only and check
+// sceneio: the compiled scene file (.rsb, schema/scene.fbs). rsc writes it from the lowered
+// program (lib/lower), which holds every decision; rsrun and rsdump map it read-only and check
 // every index and count before anything reads it.
 #pragma once
 
 #include "base/expected.h"
+#include "lower/lower.h"
 #include "scene/model.h"
 #include "schema/scene_generated.h"
 
@@ -16,10 +17,10 @@
 namespace rs::sceneio {
 
 // Bumped whenever the meaning of a field changes; readers refuse other versions.
-inline constexpr uint32_t kFormatVersion = 2; // 2: short leaves (OctreeCell)
+inline constexpr uint32_t kFormatVersion = 3; // 2: short leaves (OctreeCell); 3: surface traits
 
-// Serialises a compiled program. `generator` names the tool that wrote it.
-std::vector<uint8_t> writeSceneFile(const scene::Program& program, const std::string& generator);
+// Serialises a lowered program. `generator` names the tool that wrote it.
+std::vector<uint8_t> writeSceneFile(const lower::Program& program, const std::string& generator);
 
 // A scene file mapped into memory (or held in a buffer), verified and validated.
 class SceneFile {

@@ -35,9 +35,12 @@ flatbuffers::Offset<fb::Axes> writeAxes(flatbuffers::FlatBufferBuilder& fbb,
 }
 
 flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb,
-                                          const scene::Scene& s) {
+                                          const lower::Scene& lowered) {
+    const scene::Scene& s = *lowered.model;
     std::vector<flatbuffers::Offset<fb::Surface>> surfaces;
-    for (const scene::Surface& sf : s.surfaces) {
+    for (size_t i = 0; i < s.surfaces.size(); ++i) {
+        const scene::Surface& sf = s.surfaces[i];
+        const lower::SurfaceTraits& traits = lowered.surfaces[i];
         std::vector<flatbuffers::Offset<fb::Brush>> brushes;
         for (const scene::Brush& b : sf.brushes) {
             const texture::Brush& m = b.mapping;
@@ -59,7 +62,8 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb,
         surfaces.push_back(fb::CreateSurface(
             fbb, fbb.CreateString(sf.name), &ambient, &diffuse, &specular, &difftrans, &spectrans,
             &reflect, &transpar, sf.refexp, sf.transexp, sf.transluc, sf.refrindex, sf.foglen,
-            sf.bright, fbb.CreateVector(brushes), fbb.CreateVector(textures)));
+            sf.bright, fbb.CreateVector(brushes), fbb.CreateVector(textures), traits.transmits,
+            traits.bendsNormal));
     }
     std::vector<flatbuffers::Offset<fb::Light>> lights;
     for (const scene::Light& l : s.lights) {
@@ -75,8 +79,8 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb,
     std::vector<fb::Plane> planes;
     for (const scene::Plane& p : s.planes)
         planes.emplace_back(toFb(p.point), toFb(p.normal), p.surface);
-    std::vector<flatbuffers::Offset<fb::Group>> groups{writeGroup(fbb, s.group, s)};
-    for (const scene::Group& g : s.actorGroups) groups.push_back(writeGroup(fbb, g, s));
+    std::vector<flatbuffers::Offset<fb::Group>> groups;
+    for (const lower::Group& g : lowered.groups) groups.push_back(writeGroup(fbb, g));
     auto keys = [&](const std::vector<scene::Keyframe>& track) {
         std::vector<fb::Keyframe> out;
         for (const scene::Keyframe& k : track)
@@ -140,10 +144,11 @@ flatbuffers::Offset<fb::Job> writeJob(flatbuffers::FlatBufferBuilder& fbb, const
 
 } // namespace
 
-std::vector<uint8_t> writeSceneFile(const scene::Program& program, const std::string& generator) {
+std::vector<uint8_t> writeSceneFile(const lower::Program& lowered, const std::string& generator) {
+    const scene::Program& program = *lowered.model;
     flatbuffers::FlatBufferBuilder fbb(1 << 16);
     std::vector<flatbuffers::Offset<fb::Scene>> scenes;
-    for (const scene::Scene& s : program.scenes) scenes.push_back(writeScene(fbb, s));
+    for (const lower::Scene& s : lowered.scenes) scenes.push_back(writeScene(fbb, s));
     std::vector<flatbuffers::Offset<fb::Job>> jobs;
     for (const scene::Job& j : program.jobs) jobs.push_back(writeJob(fbb, j));
     std::vector<flatbuffers::Offset<fb::Picture>> pictures;
