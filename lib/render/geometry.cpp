@@ -130,6 +130,15 @@ struct Nearest {
         found = true;
         hit = {candidate, id, b1, b2};
     }
+    // Any-hit queries: a hit at `candidate` on a surface that blocks light (`opaque`) or may let
+    // it through. True when it ends the query; one that may let light through is remembered in
+    // `found` (the segment is filtered, not clear).
+    bool meets(float candidate, bool opaque) {
+        if (!(candidate < t)) return false;
+        if (opaque) return true;
+        found = true;
+        return false;
+    }
 };
 
 namespace {
@@ -217,7 +226,6 @@ struct GroupQuery {
     uint32_t excluded;   // the excluded primitive's reference, or ~0u
     uint64_t keyBase;    // (group + 1) << 32
     std::span<const uint8_t> opaque;
-    float tMax; // any-hit queries: the end of the segment
 
     const float* vertex(uint32_t v) const {
         return reinterpret_cast<const float*>(view.vertices.data()) + size_t{v} * 3;
@@ -233,7 +241,7 @@ inline bool offerTriangle(const GroupQuery& q, uint32_t ref, float t, float b1, 
                           Nearest& best) {
     uint32_t index = ref - q.sphereCount;
     if constexpr (AnyHit) {
-        return t < q.tMax && q.opaqueSurface(q.view.triangles[index].surface_flags() & 0x7FFFFFFFu);
+        return best.meets(t, q.opaqueSurface(q.view.triangles[index].surface_flags() & 0x7FFFFFFFu));
     } else {
         if (best.better(t, q.keyBase | ref))
             best.take(t, q.keyBase | ref, {PrimitiveKind::Triangle, q.group, index}, b1, b2);
@@ -247,7 +255,7 @@ inline bool testSphere(const GroupQuery& q, uint32_t ref, const RayData& r, floa
     float t;
     if (!hitSphere(q.view.spheres[ref], r, tMin, t)) return false;
     if constexpr (AnyHit) {
-        return t < q.tMax && q.opaqueSurface(q.view.spheres[ref].surface());
+        return best.meets(t, q.opaqueSurface(q.view.spheres[ref].surface()));
     } else {
         if (best.better(t, q.keyBase | ref))
             best.take(t, q.keyBase | ref, {PrimitiveKind::Sphere, q.group, ref}, 0.0f, 0.0f);
@@ -542,6 +550,8 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
             v.boundsLo = toGlm(*o.bounds_min());
             v.boundsHi = toGlm(*o.bounds_max());
             v.cells = spanOf(o.cells());
+            v.contentLo = v.boundsLo; // where the file has no content box
+            v.contentHi = v.boundsHi;
             if (o.content_min() && o.content_max()) {
                 v.contentLo = toGlm(*o.content_min());
                 v.contentHi = toGlm(*o.content_max());
@@ -565,81 +575,206 @@ fb::Plane SceneGeometry::planeAt(uint32_t index, const ScenePose* pose) const {
 }
 
 template <bool AnyHit>
-bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
-                          std::span<const uint8_t> opaque, TraceCounters& counters,
-                          const ScenePose* pose) const {
-    RayData world(ray);
-    for (uint32_t i = 0; i < planes_.size(); ++i) {
-        ++counters.primitiveTests;
-        float t;
-        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} ||
-            !hitPlane(planeAt(i, pose), world, tMin, t))
-            continue;
-        if constexpr (AnyHit) {
-            uint32_t s = planes_[i].surface();
-            if (t < best.t && (opaque.empty() || s >= opaque.size() || opaque[s])) return true;
-        } else if (best.better(t, i)) {
-            best.take(t, i, {PrimitiveKind::Plane, 0, i}, 0.0f, 0.0f);
-        }
+bool SceneGeometry::tracePlane(uint32_t i, const RayData& world, float tMin, Nearest& best,
+                               PrimitiveId exclude, std::span<const uint8_t> opaque,
+                               TraceCounters& counters, const ScenePose* pose) const {
+    ++counters.primitiveTests;
+    float t;
+    if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i} ||
+        !hitPlane(planeAt(i, pose), world, tMin, t))
+        return false;
+    if constexpr (AnyHit) {
+        uint32_t s = planes_[i].surface();
+        return best.meets(t, opaque.empty() || s >= opaque.size() || opaque[s]);
+    } else {
+        if (best.better(t, i)) best.take(t, i, {PrimitiveKind::Plane, 0, i}, 0.0f, 0.0f);
+        return false;
     }
-    // Groups are few (one today; actors will add one local octree each), so the top level
-    // is a list: each group's walk starts with its own root box.
-    for (uint32_t g = 0; g < groups_.size(); ++g) {
-        const GroupView& gv = groups_[g];
-        // A moved group is traced in its own time-0 frame: the ray goes there instead, its
-        // direction not renormalised, so distances along it stay those of the world ray.
-        const ActorPose* a = pose ? pose->of(gv.actor) : nullptr;
-        std::optional<RayData> local;
-        if (a) local.emplace(Ray{a->toLocal(ray.origin), a->inverse * ray.direction});
-        const RayData& r = local ? *local : world;
-        uint32_t sphereCount = static_cast<uint32_t>(gv.spheres.size());
-        uint32_t excluded = ~0u;
-        if (exclude.group == g && exclude.kind == PrimitiveKind::Sphere) excluded = exclude.index;
-        if (exclude.group == g && exclude.kind == PrimitiveKind::Triangle)
-            excluded = sphereCount + exclude.index;
-        uint32_t primitives = static_cast<uint32_t>(gv.spheres.size() + gv.triangles.size());
-        GroupQuery q{gv,     g,     sphereCount, primitives, excluded, uint64_t{g + 1} << 32,
-                     opaque, best.t};
-        // Without an octree (or asked to do without one), every primitive of the group.
-        bool walk = useOctree_ && gv.octreeBuilt;
-        RefRange all{nullptr, 0, primitives};
-        if (!walk) counters.primitiveTests += all.count;
-        bool done;
-        switch (kernels_) {
+}
+
+template <bool AnyHit>
+bool SceneGeometry::traceGroup(uint32_t g, const Ray& ray, const RayData& world, float tMin,
+                               Nearest& best, PrimitiveId exclude,
+                               std::span<const uint8_t> opaque, TraceCounters& counters,
+                               const ScenePose* pose, const uint32_t* only) const {
+    const GroupView& gv = groups_[g];
+    // A moved group is traced in its own time-0 frame: the ray goes there instead, its
+    // direction not renormalised, so distances along it stay those of the world ray.
+    const ActorPose* a = pose ? pose->of(gv.actor) : nullptr;
+    std::optional<RayData> local;
+    if (a) local.emplace(Ray{a->toLocal(ray.origin), a->inverse * ray.direction});
+    const RayData& r = local ? *local : world;
+    uint32_t sphereCount = static_cast<uint32_t>(gv.spheres.size());
+    uint32_t excluded = ~0u;
+    if (exclude.group == g && exclude.kind == PrimitiveKind::Sphere) excluded = exclude.index;
+    if (exclude.group == g && exclude.kind == PrimitiveKind::Triangle)
+        excluded = sphereCount + exclude.index;
+    uint32_t primitives = static_cast<uint32_t>(gv.spheres.size() + gv.triangles.size());
+    GroupQuery q{gv, g, sphereCount, primitives, excluded, uint64_t{g + 1} << 32, opaque};
+    if (only) { // one primitive of a group without an octree (a shadow subset's)
+        ++counters.primitiveTests;
+        if (*only == excluded || *only >= primitives) return false;
+        return *only < sphereCount ? testSphere<AnyHit>(q, *only, r, tMin, best)
+                                   : testTriangle<AnyHit>(q, *only, r, tMin, best);
+    }
+    // Without an octree (or asked to do without one), every primitive of the group.
+    bool walk = useOctree_ && gv.octreeBuilt;
+    RefRange all{nullptr, 0, primitives};
+    if (!walk) counters.primitiveTests += all.count;
+    switch (kernels_) {
 #ifdef RS_GEOMETRY_AVX2
-        case Kernels::Avx2:
-            done = walk ? avx2::walk<AnyHit>(q, r, tMin, best, counters)
-                        : avx2::leaf<AnyHit>(q, all, r, tMin, best);
-            break;
+    case Kernels::Avx2:
+        return walk ? avx2::walk<AnyHit>(q, r, tMin, best, counters)
+                    : avx2::leaf<AnyHit>(q, all, r, tMin, best);
 #endif
 #ifdef RS_GEOMETRY_SSE2
-        case Kernels::Sse2:
-            done = walk ? sse2::walk<AnyHit>(q, r, tMin, best, counters)
-                        : sse2::leaf<AnyHit>(q, all, r, tMin, best);
-            break;
+    case Kernels::Sse2:
+        return walk ? sse2::walk<AnyHit>(q, r, tMin, best, counters)
+                    : sse2::leaf<AnyHit>(q, all, r, tMin, best);
 #endif
-        default:
-            done = walk ? walkScalar<AnyHit>(q, r, tMin, best, counters)
-                        : leafScalar<AnyHit>(q, all, r, tMin, best);
-        }
-        if (AnyHit && done) return true;
+    default:
+        return walk ? walkScalar<AnyHit>(q, r, tMin, best, counters)
+                    : leafScalar<AnyHit>(q, all, r, tMin, best);
     }
+}
+
+template <bool AnyHit>
+bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
+                          std::span<const uint8_t> opaque, TraceCounters& counters,
+                          const ScenePose* pose, const ShadowSubset* subset) const {
+    RayData world(ray);
+    // Nearest hits do not depend on the order of the tests (Nearest's keys), any-hit answers
+    // neither, so a subset is tested in its own order.
+    if (subset && !subset->all) {
+        for (uint32_t k = 0; k < subset->planeCount; ++k)
+            if (tracePlane<AnyHit>(subset->planes[k], world, tMin, best, exclude, opaque, counters,
+                                   pose) &&
+                AnyHit)
+                return true;
+        for (uint32_t k = 0; k < subset->groupCount; ++k) {
+            const ShadowSubset::Member& m = subset->groups[k];
+            if (traceGroup<AnyHit>(m.group, ray, world, tMin, best, exclude, opaque, counters,
+                                   pose, m.whole ? nullptr : &m.ref) &&
+                AnyHit)
+                return true;
+        }
+        return AnyHit ? false : best.found;
+    }
+    for (uint32_t i = 0; i < planes_.size(); ++i)
+        if (tracePlane<AnyHit>(i, world, tMin, best, exclude, opaque, counters, pose) && AnyHit)
+            return true;
+    // Groups are few (the static one and one per moving actor), so the top level is a list:
+    // each group's walk starts with its own root box.
+    for (uint32_t g = 0; g < groups_.size(); ++g)
+        if (traceGroup<AnyHit>(g, ray, world, tMin, best, exclude, opaque, counters, pose,
+                               nullptr) &&
+            AnyHit)
+            return true;
     return AnyHit ? false : best.found;
 }
 
 bool SceneGeometry::intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
-                              TraceCounters& counters, const ScenePose* pose) const {
+                              TraceCounters& counters, const ScenePose* pose,
+                              const ShadowSubset* subset) const {
     Nearest best(tMax);
-    if (!trace<false>(ray, tMin, best, exclude, {}, counters, pose)) return false;
+    if (!trace<false>(ray, tMin, best, exclude, {}, counters, pose, subset)) return false;
     hit = best.hit;
     return true;
 }
 
-bool SceneGeometry::occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
-                             std::span<const uint8_t> opaque, TraceCounters& counters,
-                             const ScenePose* pose) const {
+Occlusion SceneGeometry::occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
+                                  std::span<const uint8_t> opaque, TraceCounters& counters,
+                                  const ScenePose* pose, const ShadowSubset* subset) const {
     Nearest segment(tMax);
-    return trace<true>(ray, tMin, segment, exclude, opaque, counters, pose);
+    if (trace<true>(ray, tMin, segment, exclude, opaque, counters, pose, subset))
+        return Occlusion::Blocked;
+    return segment.found ? Occlusion::Filtered : Occlusion::Clear;
+}
+
+namespace {
+
+// How far a point lies outside the cone with apex `apex`, unit axis `axis` and the disk of
+// radius `radius` at distance `length` along it as its base, extended without end beyond the
+// disk: positive outside, and never more than the true distance (for a point behind the apex
+// it is the distance to the lines the cone's sides lie on, which is less).
+double outsideCone(const glm::dvec3& apex, const glm::dvec3& axis, double length, double radius,
+                   const glm::dvec3& point) {
+    glm::dvec3 v = point - apex;
+    double along = glm::dot(v, axis);
+    double across = std::sqrt(std::max(0.0, glm::dot(v, v) - along * along));
+    return (across * length - along * radius) / std::sqrt(length * length + radius * radius);
+}
+
+double maxAbs(const glm::dvec3& v) {
+    return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+}
+
+} // namespace
+
+void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::vec3& lightCenter,
+                                 float lightRadius, PrimitiveId exclude, const ScenePose* pose,
+                                 ShadowSubset& out) const {
+    out = ShadowSubset{};
+    const glm::dvec3 h(apex), l(lightCenter);
+    const double length = glm::length(l - h), radius = lightRadius;
+    if (!(length > 0.0) || !std::isfinite(length) || !(radius >= 0.0)) {
+        out.all = true;
+        return;
+    }
+    const glm::dvec3 axis = (l - h) / length;
+    // What the float arithmetic of the rays can add to their spread: the shadow rays' origins,
+    // directions and disk points are rounded to float (relative 6e-8 each, a few times over),
+    // and the tests below to double; 1e-5 of every magnitude involved covers it many times.
+    const double scale = maxAbs(h) + maxAbs(l) + length + radius;
+    auto keep = [&](const glm::dvec3& centre, double r) {
+        double margin = slack + 1e-5 * (scale + maxAbs(centre) + r);
+        return !(outsideCone(h, axis, length, radius, centre) > r + margin);
+    };
+    for (uint32_t i = 0; i < planes_.size(); ++i) {
+        if (exclude == PrimitiveId{PrimitiveKind::Plane, 0, i}) continue;
+        const fb::Plane p = planeAt(i, pose);
+        glm::dvec3 n(p.normal().x(), p.normal().y(), p.normal().z()), q(toGlm(p.point()));
+        double nl = glm::length(n);
+        // A segment crosses the plane only between points on its two sides; the apex moves at
+        // most `slack` and every disk point lies within `radius` of the light's centre.
+        double margin = 1e-5 * (scale + maxAbs(q)) * nl;
+        double atApex = glm::dot(n, h - q), atLight = glm::dot(n, l - q);
+        double reachApex = slack * nl + margin, reachLight = radius * nl + margin;
+        bool above = atApex > reachApex && atLight > reachLight;
+        bool below = atApex < -reachApex && atLight < -reachLight;
+        if (above || below) continue;
+        if (!out.addPlane(i)) return;
+    }
+    for (uint32_t g = 0; g < groups_.size(); ++g) {
+        const GroupView& gv = groups_[g];
+        // Octrees are kept or dropped whole, by the sphere around their content box (or root
+        // cube); a group an actor moves is always kept.
+        if (gv.actor >= 0 || (useOctree_ && gv.octreeBuilt)) {
+            glm::dvec3 lo(gv.contentLo), hi(gv.contentHi);
+            bool moved = gv.actor >= 0;
+            if (moved || keep((lo + hi) * 0.5, glm::length(hi - lo) * 0.5))
+                if (!out.addGroup(g)) return;
+            continue;
+        }
+        uint32_t sphereCount = static_cast<uint32_t>(gv.spheres.size());
+        for (uint32_t k = 0; k < sphereCount; ++k) {
+            if (exclude == PrimitiveId{PrimitiveKind::Sphere, g, k}) continue;
+            const fb::Sphere& sp = gv.spheres[k];
+            if (keep(glm::dvec3(toGlm(sp.center())), std::fabs(double(sp.radius()))))
+                if (!out.addPrimitive(g, k)) return;
+        }
+        for (uint32_t k = 0; k < gv.triangles.size(); ++k) {
+            if (exclude == PrimitiveId{PrimitiveKind::Triangle, g, k}) continue;
+            const fb::Triangle& t = gv.triangles[k];
+            glm::dvec3 a(toGlm(gv.vertices[t.v0()])), b(toGlm(gv.vertices[t.v1()])),
+                c(toGlm(gv.vertices[t.v2()]));
+            glm::dvec3 centre = (a + b + c) / 3.0;
+            double r = std::max({glm::length(a - centre), glm::length(b - centre),
+                                 glm::length(c - centre)});
+            if (keep(centre, r))
+                if (!out.addPrimitive(g, sphereCount + k)) return;
+        }
+    }
 }
 
 SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit,

@@ -96,7 +96,7 @@ struct GroupView {
     glm::vec3 boundsLo{0.0f}, boundsHi{0.0f};
     // Whether the walk clips rays to the content box (SceneGeometry decides from its area).
     bool clip = false;
-    glm::vec3 contentLo{0.0f}, contentHi{0.0f};
+    glm::vec3 contentLo{0.0f}, contentHi{0.0f}; // the root cube where the file has no box
     std::span<const fb::OctreeCell> cells;
     std::span<const uint32_t> refs;
     std::span<const uint16_t> shortRefs;
@@ -121,6 +121,41 @@ struct GeometryOptions {
     Kernels kernels = Kernels::Avx2;
 };
 
+// What a shadow ray met on its segment: nothing, only surfaces that may let light through
+// (the light is filtered), or one that blocks it.
+enum class Occlusion : uint8_t { Clear, Filtered, Blocked };
+
+// The primitives that shadow rays from one point towards a disk light may meet, found once for
+// all of the light's samples (SceneGeometry::shadowSubset); the others are out of every such
+// ray's reach. Planes, single primitives of groups without an octree, and whole groups. When
+// more are in reach than it holds, `all` says to test the whole scene.
+struct ShadowSubset {
+    static constexpr uint32_t kCapacity = 16;
+    struct Member {
+        uint32_t group = 0;
+        uint32_t ref = 0;   // the group's reference (spheres first, then triangles)
+        bool whole = false; // the whole group, through its octree
+    };
+    bool all = false;
+    uint32_t planeCount = 0, groupCount = 0;
+    uint32_t planes[kCapacity];
+    Member groups[kCapacity];
+
+    bool empty() const { return !all && planeCount == 0 && groupCount == 0; }
+    bool addPlane(uint32_t i) {
+        if (planeCount == kCapacity) return !(all = true);
+        planes[planeCount++] = i;
+        return true;
+    }
+    bool addGroup(uint32_t g) { return addMember({g, 0, true}); }
+    bool addPrimitive(uint32_t g, uint32_t ref) { return addMember({g, ref, false}); }
+    bool addMember(Member m) {
+        if (groupCount == kCapacity) return !(all = true);
+        groups[groupCount++] = m;
+        return true;
+    }
+};
+
 struct RayData;
 struct Nearest;
 
@@ -132,17 +167,28 @@ class SceneGeometry {
     explicit SceneGeometry(const fb::Scene& scene, GeometryOptions options = {});
 
     // The nearest hit with tMin < t < tMax, skipping `exclude`. `pose` places what actors move
-    // (null: everything at time 0).
+    // (null: everything at time 0). With a subset, only its members are tested: the caller
+    // knows that the ray can meet no other.
     bool intersect(const Ray& ray, float tMin, float tMax, PrimitiveId exclude, Hit& hit,
-                   TraceCounters& counters, const ScenePose* pose = nullptr) const;
+                   TraceCounters& counters, const ScenePose* pose = nullptr,
+                   const ShadowSubset* subset = nullptr) const;
 
-    // For shadow rays: whether the segment tMin < t < tMax meets a primitive other than
-    // `exclude` whose surface is opaque (`opaque[surface] != 0`; an empty span makes every
-    // surface opaque, a surface past its end counts as opaque). Stops at the first such
+    // For shadow rays: what the segment tMin < t < tMax meets besides `exclude`. Blocked by a
+    // primitive whose surface is opaque (`opaque[surface] != 0`; an empty span makes every
+    // surface opaque, a surface past its end counts as opaque); it stops at the first such
     // blocker found, in no particular order, so it is cheaper than intersect().
-    bool occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
-                  std::span<const uint8_t> opaque, TraceCounters& counters,
-                  const ScenePose* pose = nullptr) const;
+    Occlusion occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
+                       std::span<const uint8_t> opaque, TraceCounters& counters,
+                       const ScenePose* pose = nullptr,
+                       const ShadowSubset* subset = nullptr) const;
+
+    // Into `out`, the primitives that a segment from within `slack` of `apex` to a point of the
+    // disk of `lightRadius` around `lightCenter`, facing the apex, may meet, besides `exclude`.
+    // Conservative: a primitive is left out only when it lies outside that cone by more than
+    // the rounding of the rays' float arithmetic can make up.
+    void shadowSubset(const glm::vec3& apex, float slack, const glm::vec3& lightCenter,
+                      float lightRadius, PrimitiveId exclude, const ScenePose* pose,
+                      ShadowSubset& out) const;
 
     SurfacePoint surfacePoint(const Ray& ray, const Hit& hit,
                               const ScenePose* pose = nullptr) const;
@@ -156,8 +202,17 @@ class SceneGeometry {
   private:
     template <bool AnyHit>
     bool trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
-               std::span<const uint8_t> opaque, TraceCounters& counters,
-               const ScenePose* pose) const;
+               std::span<const uint8_t> opaque, TraceCounters& counters, const ScenePose* pose,
+               const ShadowSubset* subset) const;
+    template <bool AnyHit>
+    bool tracePlane(uint32_t plane, const RayData& world, float tMin, Nearest& best,
+                    PrimitiveId exclude, std::span<const uint8_t> opaque, TraceCounters& counters,
+                    const ScenePose* pose) const;
+    // A group: all of it (walking its octree if it has one), or with `only` one reference.
+    template <bool AnyHit>
+    bool traceGroup(uint32_t group, const Ray& ray, const RayData& world, float tMin,
+                    Nearest& best, PrimitiveId exclude, std::span<const uint8_t> opaque,
+                    TraceCounters& counters, const ScenePose* pose, const uint32_t* only) const;
     // A plane as it stands in `pose`.
     fb::Plane planeAt(uint32_t index, const ScenePose* pose) const;
 

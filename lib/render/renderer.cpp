@@ -51,7 +51,9 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     lightSampling.jitter = job.world()->random_jitter();
     lightSampling.seed = options.seed;
     lightSampling.referenceSide = options.referenceSide;
-    Shader shader(file, scene, job, lightSampling);
+    ShaderOptions shaderOptions;
+    shaderOptions.shortcuts = options.shortcuts;
+    Shader shader(file, scene, job, lightSampling, shaderOptions);
 
     // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval, at
     // even steps from FROM to TO, or one random time in each of m² even slots with RANDJIT.

@@ -31,6 +31,9 @@ struct RenderOptions {
     std::vector<uint8_t>* sampleMap = nullptr;
     // Render at this time or shutter interval instead of the job's FROM/TO (rsrun --time).
     std::optional<double> timeFrom, timeTo;
+    // Take the short paths the scene allows (ShaderOptions::shortcuts); tests turn them off to
+    // check that they change nothing.
+    bool shortcuts = true;
 };
 
 struct RenderStats {

@@ -19,14 +19,22 @@ inline uint64_t mixBits(uint64_t z) {
     return z ^ (z >> 31);
 }
 
+// The part of a random number's key that depends on the seed and the pixel only, worked out
+// once per pixel.
+inline uint64_t pixelKey(uint64_t seed, uint32_t x, uint32_t y) {
+    return mixBits(mixBits(seed + 0x9E3779B97F4A7C15ull) ^ (uint64_t{x} << 32 | y));
+}
+
 // A uniform number in [0, 1) for this key.
-inline float random01(uint64_t seed, uint32_t x, uint32_t y, uint32_t sample, uint32_t light,
-                      SampleUse use) {
-    uint64_t h = mixBits(seed + 0x9E3779B97F4A7C15ull);
-    h = mixBits(h ^ (uint64_t{x} << 32 | y));
-    h = mixBits(h ^ (uint64_t{sample} << 32 | light));
+inline float random01(uint64_t pixel, uint32_t sample, uint32_t light, SampleUse use) {
+    uint64_t h = mixBits(pixel ^ (uint64_t{sample} << 32 | light));
     h = mixBits(h ^ static_cast<uint64_t>(use));
     return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
+}
+
+inline float random01(uint64_t seed, uint32_t x, uint32_t y, uint32_t sample, uint32_t light,
+                      SampleUse use) {
+    return random01(pixelKey(seed, x, y), sample, light, use);
 }
 
 // A point of the unit disk for cell (i, j) of an n×n grid over the square, with the cell

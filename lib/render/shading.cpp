@@ -104,26 +104,25 @@ float lengthInFog(const Ray& ray, float length, float height) {
 
 RayCounts& RayCounts::operator+=(const RayCounts& o) {
     primary += o.primary, shadow += o.shadow, reflected += o.reflected, refracted += o.refracted;
+    shadowSkipped += o.shadowSkipped;
     trace.nodeVisits += o.trace.nodeVisits;
     trace.primitiveTests += o.trace.primitiveTests;
     return *this;
 }
 
 Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job,
-               const LightSampling& lightSampling)
+               const LightSampling& lightSampling, const ShaderOptions& options)
     : geometry_(scene), width_(job.width()), height_(job.height()), lightSampling_(lightSampling),
-      quick_(job.quick()) {
+      quick_(job.quick()), shortcuts_(options.shortcuts) {
     if (scene.surfaces())
         for (const fb::Surface* s : *scene.surfaces()) surfaces_.push_back(unpack(file, *s));
-    // A surface blocks light for certain unless it is transparent or a brush or texture could
-    // make it so somewhere.
-    for (const Surface& s : surfaces_) {
-        bool filterBrush =
-            std::any_of(s.brushes.begin(), s.brushes.end(), [](const SurfaceBrush& b) {
-                return b.mapping.type == texture::BrushType::Filter;
-            });
-        bool opaque =
-            !anyAbove(s.material.transpar, kEpsilon) && !filterBrush && s.textures.empty();
+    // A surface blocks light for certain unless rsc found that something can let light through
+    // it (lib/lower). Without the shortcuts, any brush or texture is taken to be able to.
+    for (size_t i = 0; i < surfaces_.size(); ++i) {
+        const fb::Surface& fs = *scene.surfaces()->Get(static_cast<flatbuffers::uoffset_t>(i));
+        const Surface& s = surfaces_[i];
+        bool opaque = !fs.transmits() &&
+                      (options.shortcuts || (s.brushes.empty() && s.textures.empty()));
         opaque_.push_back(opaque ? 1 : 0);
         anyTransparent_ = anyTransparent_ || !opaque;
     }
@@ -155,6 +154,7 @@ Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job&
 Color Shader::primary(const Ray& ray, PixelPosition pixel, RayCounts& counts,
                       const ScenePose* pose) const {
     ++counts.primary;
+    pixel.key = pixelKey(lightSampling_.seed, pixel.column, pixel.row);
     return trace(ray, Path{1, Color(1.0f), false, pixel, pose}, PrimitiveId{}, RayKind::Primary,
                  counts, nullptr);
 }
@@ -280,20 +280,22 @@ Color Shader::trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKi
 
 Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
                           PrimitiveId exclude, Color light, RayCounts& counts,
-                          const ScenePose* pose) const {
+                          const ScenePose* pose, const ShadowSubset* subset) const {
     Ray ray{from, toLight};
     float tMin = 0.0f;
-    // Any opaque blocker ends it, and the octree can stop at the first one it meets.
+    // Any opaque blocker ends it, and the octree can stop at the first one it meets; a segment
+    // that met nothing at all lets the light through unfiltered.
     ++counts.shadow;
-    if (geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose))
-        return Color(0.0f);
-    if (!anyTransparent_) return light;
+    Occlusion met = geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose,
+                                       subset);
+    if (met == Occlusion::Blocked) return Color(0.0f);
+    if (met == Occlusion::Clear) return light;
     // Each transparent surface on the way filters the light (a transparent sphere filters
     // it twice, once per crossing).
     while (true) {
         ++counts.shadow;
         Hit hit;
-        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace, pose))
+        if (!geometry_.intersect(ray, tMin, distance, exclude, hit, counts.trace, pose, subset))
             return light;
         SurfacePoint sp = geometry_.surfacePoint(ray, hit, pose);
         glm::vec3 normal = sp.shadingNormal; // only textures that bend it look at it here
@@ -323,6 +325,26 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
         u = glm::normalize(glm::cross(t, helper));
         v = glm::cross(t, u);
     }
+    // The many shadow rays towards one disk can meet only what lies in the cone from here to
+    // it; found once, that is often nothing, or one sphere of the scene. Every ray starts
+    // within `offset` of h on either side.
+    ShadowSubset subset;
+    const ShadowSubset* reach = nullptr;
+    if (area && samples > 1 && shortcuts_) {
+        geometry_.shadowSubset(h, 2.0f * offset, light.position, light.size, self, path.pose,
+                               subset);
+        reach = &subset;
+        // Nothing in reach and no fall-off: every sample brings the whole colour, if no point
+        // of the disk can be where h is.
+        glm::dvec3 toLight = glm::dvec3(light.position) - glm::dvec3(h);
+        if (subset.empty() && !(light.falloff > kEpsilon) &&
+            glm::length(toLight) > 1.001 * double(light.size) + 1e-5 * glm::length(toLight)) {
+            counts.shadowSkipped += samples;
+            Color sum(0.0f);
+            for (uint32_t k = 0; k < samples; ++k) sum += colour;
+            return sum / static_cast<float>(samples);
+        }
+    }
     Color sum(0.0f);
     for (uint32_t k = 0; k < samples; ++k) {
         glm::vec3 position = light.position;
@@ -334,11 +356,11 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
                                     SampleUse::LightCell);
             }
             bool jitter = ls.jitter || ls.referenceSide > 0;
-            float a = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k,
-                                        lightIndex, SampleUse::LightX)
+            float a = jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex,
+                                        SampleUse::LightX)
                              : 0.5f;
-            float b = jitter ? random01(ls.seed, pixel.column, pixel.row, pixel.sample * 64 + k,
-                                        lightIndex, SampleUse::LightY)
+            float b = jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex,
+                                        SampleUse::LightY)
                              : 0.5f;
             glm::vec2 q = diskPoint(cell % n, cell / n, n, a, b);
             position += light.size * (q.x * u + q.y * v);
@@ -353,9 +375,14 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
             lc *= f;
         }
         if (shadowed) {
-            glm::vec3 toLight = -fromLight / dist;
-            glm::vec3 side = glm::dot(toLight, g) >= 0.0f ? g : -g;
-            lc = transmitted(h + offset * side, toLight, dist, self, lc, counts, path.pose);
+            if (reach && reach->empty()) {
+                ++counts.shadowSkipped;
+            } else {
+                glm::vec3 toLight = -fromLight / dist;
+                glm::vec3 faces = glm::dot(toLight, g) >= 0.0f ? g : -g;
+                lc = transmitted(h + offset * faces, toLight, dist, self, lc, counts, path.pose,
+                                 reach);
+            }
         }
         sum += lc;
     }

@@ -72,6 +72,7 @@ struct World {
 struct PixelPosition {
     uint32_t column = 0, row = 0;
     uint32_t sample = 0;
+    uint64_t key = 0; // pixelKey(seed, column, row), set by Shader::primary
 };
 
 // An actor's tracks, ready to evaluate at any time.
@@ -92,15 +93,24 @@ struct LightSampling {
 // Rays traced, by kind.
 struct RayCounts {
     uint64_t primary = 0, shadow = 0, reflected = 0, refracted = 0;
+    // Shadow rays towards an area light that needed no test: nothing lay in the light's cone.
+    uint64_t shadowSkipped = 0;
     TraceCounters trace;
     RayCounts& operator+=(const RayCounts& o);
+};
+
+struct ShaderOptions {
+    // Take the short paths the scene file allows (surfaces rsc found opaque block shadow rays
+    // at once, ...). False: the general path everywhere; the pictures are the same, which the
+    // tests check.
+    bool shortcuts = true;
 };
 
 // Everything one render job shades with; shared read-only by all threads.
 class Shader {
   public:
     Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job& job,
-           const LightSampling& lightSampling);
+           const LightSampling& lightSampling, const ShaderOptions& options = {});
 
     // The colour seen along a primary ray through `pixel`, with everything actors move placed
     // as `pose` says (null: at time 0).
@@ -138,9 +148,10 @@ class Shader {
     Color environment(const glm::vec3& direction) const;
     // The light that reaches `from` from a light at distance `distance` along `toLight`,
     // filtered by every transparent surface in between; zero when something opaque blocks it.
+    // With a subset, only its primitives can be met.
     Color transmitted(const glm::vec3& from, const glm::vec3& toLight, float distance,
-                      PrimitiveId exclude, Color light, RayCounts& counts,
-                      const ScenePose* pose) const;
+                      PrimitiveId exclude, Color light, RayCounts& counts, const ScenePose* pose,
+                      const ShadowSubset* subset = nullptr) const;
     // The light's colour reaching `h`, averaged over its area's samples: fall-off, then
     // shadows (when the light casts them here) towards each sample point.
     Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
@@ -161,6 +172,7 @@ class Shader {
     World world_;
     LightSampling lightSampling_;
     bool quick_;
+    bool shortcuts_;
 };
 
 // RayStorm's conversion of a colour to bytes (spec 3.9): per channel in the order r, g, b,

@@ -74,7 +74,7 @@ size_t traceSome(const sceneio::SceneFile& file, int rays) {
         render::TraceCounters c;
         hits += g.intersect(r, 0.0f, INFINITY, {}, h, c);
         hits += scalar.intersect(r, 0.0f, INFINITY, {}, h, c);
-        hits += g.occluded(r, 0.0f, INFINITY, {}, {}, c);
+        hits += g.occluded(r, 0.0f, INFINITY, {}, {}, c) == render::Occlusion::Blocked;
     }
     return hits;
 }

@@ -21,6 +21,7 @@ namespace {
 using render::GeometryOptions;
 using render::Hit;
 using render::Kernels;
+using render::Occlusion;
 using render::PrimitiveId;
 using render::Ray;
 using render::SceneGeometry;
@@ -180,7 +181,7 @@ TEST(OctreeTrace, OccludedAgreesWithTheNearestHits) {
     auto surfaceOf = [&](const SceneGeometry& geo, const Ray& r, const Hit& h) {
         return geo.surfacePoint(r, h).surface;
     };
-    size_t mismatches = 0, blocked = 0;
+    size_t mismatches = 0, blocked = 0, filtered = 0;
     for (int i = 0; i < 50'000 / kScale; ++i) {
         glm::vec3 from = test::randomInBox(rng, glm::vec3(-1.2f), glm::vec3(1.2f));
         glm::vec3 to = test::randomInBox(rng, glm::vec3(-1.2f), glm::vec3(1.2f));
@@ -202,14 +203,22 @@ TEST(OctreeTrace, OccludedAgreesWithTheNearestHits) {
             tMin = p.hit.t;
         }
         blocked += expectOpaque;
+        // With every surface opaque any hit blocks; otherwise a segment that meets only
+        // surfaces letting light through is filtered, not clear.
+        Occlusion any = expectAny ? Occlusion::Blocked : Occlusion::Clear;
+        Occlusion some = expectOpaque ? Occlusion::Blocked
+                         : expectAny  ? Occlusion::Filtered
+                                      : Occlusion::Clear;
+        filtered += some == Occlusion::Filtered;
         for (const SceneGeometry* geo :
              {&g.octreeFast, &g.octreeSse2, &g.octreeScalar, &g.bruteScalar}) {
-            if (geo->occluded(r, 0.0f, dist, {}, {}, c) != expectAny) ++mismatches;
-            if (geo->occluded(r, 0.0f, dist, {}, opaque, c) != expectOpaque) ++mismatches;
+            if (geo->occluded(r, 0.0f, dist, {}, {}, c) != any) ++mismatches;
+            if (geo->occluded(r, 0.0f, dist, {}, opaque, c) != some) ++mismatches;
         }
     }
     EXPECT_EQ(mismatches, 0u);
     EXPECT_GT(blocked, 1000u / kScale);
+    EXPECT_GT(filtered, 100u / kScale);
 }
 
 // Every ray from inside a closed mesh hits it, including rays aimed exactly at its vertices and
