@@ -5,6 +5,7 @@ find_package(FlatBuffers CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+find_package(PNG REQUIRED)
 
 # Debian's OpenImageIO target names /usr/include/opencv4, which exists only when OpenCV is
 # installed; CMake refuses to generate with a missing include directory, so drop it.

@@ -2,8 +2,10 @@
 
 #include "base/error_codes.h"
 #include "base/files.h"
+#include "image/codec_module.h"
 #include "image/ilbm.h"
-#include "image/oiio_codec.h"
+#include "image/png.h"
+#include "image/tga.h"
 
 #include <algorithm>
 #include <cctype>
@@ -84,15 +86,26 @@ Expected<std::string> encodeImage(const Image& image, ImageFormat format,
         return makeError("cannot encode " + std::string(nameForMessages) + ": " +
                          ok.error().message);
     }
-    if (format == ImageFormat::Ilbm) {
-        auto bytes = encodeIlbm(image);
-        if (!bytes) {
-            return makeError("cannot encode " + std::string(nameForMessages) + ": " +
-                             bytes.error().message);
-        }
-        return bytes;
+    Expected<std::string> bytes = makeError("unknown format");
+    switch (format) {
+    case ImageFormat::Ilbm:
+        bytes = encodeIlbm(image);
+        break;
+    case ImageFormat::Png:
+        bytes = encodePng(image);
+        break;
+    case ImageFormat::Tga:
+        bytes = encodeTga(image);
+        break;
+    case ImageFormat::Jpeg:
+        // The module's messages are complete already.
+        return codec::encodeJpeg(image, nameForMessages);
     }
-    return oiio::encode(image, format, nameForMessages);
+    if (!bytes) {
+        return makeError("cannot encode " + std::string(nameForMessages) + " as " +
+                         std::string(formatName(format)) + ": " + bytes.error().message);
+    }
+    return bytes;
 }
 
 Expected<void> writeImage(const std::string& path, const Image& image, ImageFormat format) {
@@ -112,27 +125,37 @@ Expected<Image> decodeImage(std::span<const uint8_t> bytes, std::string_view nam
         return makeError(std::string(nameForMessages) + ": empty file", err::kPictureRead);
     }
     if (startsWith(bytes, {'F', 'O', 'R', 'M'})) return decodeIlbm(bytes, nameForMessages);
-    if (startsWith(bytes, {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) {
-        return oiio::decode(bytes, nameForMessages, "png");
+    if (looksLikePng(bytes)) return decodePng(bytes, nameForMessages);
+    if (startsWith(bytes, {0xFF, 0xD8, 0xFF})) {
+        return codec::decode(bytes, nameForMessages, "jpeg", "JPEG");
     }
-    if (startsWith(bytes, {0xFF, 0xD8, 0xFF})) return oiio::decode(bytes, nameForMessages, "jpeg");
     auto byName = formatFromExtension(nameForMessages);
-    if (byName == ImageFormat::Tga) return oiio::decode(bytes, nameForMessages, "targa");
+    if (byName == ImageFormat::Tga) return decodeTga(bytes, nameForMessages);
+    // TGA is the one common format without a signature, and every format OpenImageIO reads by
+    // signature breaks TGA's header rules, so TGA is tried first: a TGA never loads the module.
+    auto tga = decodeTga(bytes, nameForMessages);
+    if (tga) return tga;
+    std::string name(nameForMessages);
     if (!byName) {
         // Another format OIIO reads (BMP, TIFF, ...), by extension or by probing.
-        bool known = oiio::knowsExtension(nameForMessages);
-        auto other = oiio::decode(bytes, nameForMessages, "");
-        if (other || known) return other;
+        auto other =
+            codec::decode(bytes, nameForMessages, "", "a format other than IFF-ILBM, PNG and TGA");
+        if (other || codec::knowsExtension(nameForMessages)) return other;
+        if (auto loaded = codec::loadModule(); !loaded) {
+            return makeError(name + ": unknown image format (not IFF-ILBM, PNG, JPEG or TGA; " +
+                                 "other formats need the OpenImageIO codec module, which " +
+                                 "cannot be loaded: " + loaded.error().message + ")",
+                             err::kPictureFormat);
+        }
+        return makeError(name + ": unknown image format (not IFF-ILBM, PNG, JPEG, TGA or " +
+                             "another format OpenImageIO reads)",
+                         err::kPictureFormat);
     }
-    // No magic and no telling extension: TGA is the one common format without a signature.
-    auto tga = oiio::decode(bytes, nameForMessages, "targa");
-    if (tga) return tga;
     // The extension promised a format whose signature is missing.
-    std::string what = "unknown image format (not IFF-ILBM, PNG, JPEG, or readable as TGA)";
+    std::string what = "not a JPEG file (no start-of-image marker)";
     if (byName == ImageFormat::Ilbm) what = "not an IFF-ILBM file (no FORM header)";
     if (byName == ImageFormat::Png) what = "not a PNG file (no PNG signature)";
-    if (byName == ImageFormat::Jpeg) what = "not a JPEG file (no start-of-image marker)";
-    return makeError(std::string(nameForMessages) + ": " + what, err::kPictureFormat);
+    return makeError(name + ": " + what, err::kPictureFormat);
 }
 
 Expected<Image> readImage(const std::string& path) {

@@ -1,6 +1,7 @@
-// image: 8-bit RGB(A) pictures in memory and their files. IFF-ILBM goes through our own codec
-// (ilbm.h); PNG, TGA and JPEG (and, for reading, whatever else OpenImageIO knows) go through
-// OpenImageIO. Nothing here throws; every failure is an Error naming the file.
+// image: 8-bit RGB(A) pictures in memory and their files. IFF-ILBM (ilbm.h) and TGA (tga.h) go
+// through our own code, PNG through libpng (png.h); JPEG, and for reading whatever else
+// OpenImageIO knows, go through the OpenImageIO codec module (codec_module.h), which is loaded
+// only when such a picture is met. Nothing here throws; every failure is an Error naming the file.
 #pragma once
 
 #include "base/expected.h"
@@ -64,8 +65,8 @@ Expected<std::string> encodeImage(const Image& image, ImageFormat format,
                                   std::string_view nameForMessages = "image");
 
 // Recognises the format by content (IFF FORM, PNG signature, JPEG SOI), then by the name's
-// extension (TGA has no magic), then lets OpenImageIO probe. Alpha stays straight; greyscale and
-// palette pictures come back as RGB(A); deeper samples are converted to 8 bits.
+// extension (TGA has no magic), then tries TGA, then lets OpenImageIO probe. Alpha stays straight;
+// greyscale and palette pictures come back as RGB(A); deeper samples are converted to 8 bits.
 Expected<Image> readImage(const std::string& path);
 Expected<Image> decodeImage(std::span<const uint8_t> bytes, std::string_view nameForMessages);
 

@@ -1,6 +1,7 @@
 // Bad input: every truncation and every flipped byte of small files must give a clean error or
 // a valid image, never a crash or a hang. Run this binary under the sanitizer build as well.
 #include "base/files.h"
+#include "clean_result.h"
 #include "ilbm_builder.h"
 #include "image/ilbm.h"
 #include "netpbm_oracle.h"
@@ -12,6 +13,7 @@ namespace rs {
 namespace {
 
 using test::asBytes;
+using test::expectCleanResult;
 
 std::string smallPalette(int masking, int compression) {
     test::IlbmPicture p;
@@ -51,18 +53,6 @@ std::string smallDeep() {
     for (size_t i = 0; i < image.pixels.size(); ++i)
         image.pixels[i] = i % 7 < 4 ? 9 : random() & 0xFF;
     return *encodeIlbm(image);
-}
-
-// A result is acceptable if it is an error with a message naming the input, or a well formed
-// image no larger than the limit.
-void expectCleanResult(const Expected<Image>& result, const std::string& name) {
-    if (result.ok()) {
-        EXPECT_TRUE(checkImage(*result).ok());
-        EXPECT_LE(uint64_t{result->width} * result->height, kMaxImagePixels);
-    } else {
-        EXPECT_FALSE(result.error().message.empty());
-        EXPECT_EQ(result.error().message.rfind(name, 0), 0u) << result.error().message;
-    }
 }
 
 TEST(MalformedIlbm, EveryTruncation) {

@@ -1,6 +1,10 @@
-#include "image/oiio_codec.h"
-
+// The OpenImageIO codec module: JPEG, and reading whatever else OpenImageIO knows (BMP, TIFF,
+// ...). Built as rs_codec_oiio.so and loaded by codec_module.cpp on first use; everything that
+// touches OpenImageIO is here, and every OpenImageIO exception stops here.
 #include "base/error_codes.h"
+#include "base/expected.h"
+#include "image/codec_module_abi.h"
+#include "image/image.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -13,7 +17,7 @@
 #include <unistd.h>
 #include <vector>
 
-namespace rs::oiio {
+namespace rs {
 
 namespace {
 
@@ -86,7 +90,10 @@ std::string extensionOf(std::string_view name) {
     return std::string(name.substr(dot));
 }
 
-Expected<Image> toImage(OIIO::ImageInput& in, std::string_view name, std::string_view openName) {
+// Converts OIIO's pixels into the host's storage; grey (and grey+alpha) spread to RGB, channels
+// beyond RGBA are dropped.
+Expected<void> toImage(OIIO::ImageInput& in, std::string_view name, std::string_view openName,
+                       const RsCodecSink& sink) {
     auto fail = [&](const std::string& what) {
         return makeError(std::string(name) + ": " + what, err::kPictureRead);
     };
@@ -108,25 +115,27 @@ Expected<Image> toImage(OIIO::ImageInput& in, std::string_view name, std::string
     if (!in.read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT8, raw.data())) {
         return fail(oiioError(&in, openName, name));
     }
-    // Grey (and grey+alpha) spread to RGB; extra channels beyond RGBA are dropped.
     int alpha = spec.alpha_channel;
     if (nch == 2 && alpha < 0) alpha = 1;
     if (alpha >= nch || (nch >= 3 && alpha >= 0 && alpha < 3)) alpha = -1;
     bool grey = nch < 3;
-    Image image = Image::blank(uint32_t(spec.width), uint32_t(spec.height), alpha >= 0 ? 4 : 3);
+    uint32_t channels = alpha >= 0 ? 4 : 3;
+    uint8_t* pixels =
+        sink.picture(sink.host, uint32_t(spec.width), uint32_t(spec.height), channels);
+    if (!pixels) return fail("no memory for the pixels");
     for (uint64_t i = 0; i < count; ++i) {
         const uint8_t* src = raw.data() + i * size_t(nch);
-        uint8_t* dst = image.pixels.data() + i * image.channels;
+        uint8_t* dst = pixels + i * channels;
         dst[0] = src[0];
         dst[1] = grey ? src[0] : src[1];
         dst[2] = grey ? src[0] : src[2];
         if (alpha >= 0) dst[3] = src[alpha];
     }
-    return image;
+    return {};
 }
 
-Expected<Image> decodeUnguarded(std::span<const uint8_t> bytes, std::string_view name,
-                                std::string_view formatHint) {
+Expected<void> decodeUnguarded(std::span<const uint8_t> bytes, std::string_view name,
+                               std::string_view formatHint, const RsCodecSink& sink) {
     auto fail = [&](const std::string& what, int code = err::kPictureRead) {
         return makeError(std::string(name) + ": " + what, code);
     };
@@ -151,14 +160,14 @@ Expected<Image> decodeUnguarded(std::span<const uint8_t> bytes, std::string_view
                         "OpenImageIO reads)",
                         err::kPictureFormat);
         }
-        auto image = toImage(*in, name, openName);
+        auto image = toImage(*in, name, openName, sink);
         in->close();
         return image;
     }
     OIIO::ImageSpec spec;
     if (in->supports("ioproxy")) {
         if (!in->open(openName, spec, config)) return fail(oiioError(in.get(), openName, name));
-        auto image = toImage(*in, name, openName);
+        auto image = toImage(*in, name, openName, sink);
         in->close();
         return image;
     }
@@ -172,120 +181,115 @@ Expected<Image> decodeUnguarded(std::span<const uint8_t> bytes, std::string_view
     if (!in->open(copy.path(), spec, fileConfig)) {
         return fail(oiioError(in.get(), copy.path(), name));
     }
-    auto image = toImage(*in, name, copy.path());
+    auto image = toImage(*in, name, copy.path(), sink);
     in->close();
     return image;
 }
 
-const char* oiioFormatName(ImageFormat format) {
-    switch (format) {
-    case ImageFormat::Png:
-        return "png";
-    case ImageFormat::Tga:
-        return "targa";
-    case ImageFormat::Jpeg:
-        return "jpeg";
-    case ImageFormat::Ilbm:
-        break;
-    }
-    return nullptr;
-}
-
-Expected<std::string> encodeUnguarded(const Image& image, ImageFormat format,
-                                      std::string_view name) {
+Expected<void> encodeUnguarded(const uint8_t* pixels, uint32_t width, uint32_t height,
+                               uint32_t channels, std::string_view format, std::string_view name,
+                               const RsCodecSink& sink) {
     auto fail = [&](const std::string& what) {
-        return makeError("cannot encode " + std::string(name) + " as " +
-                         std::string(formatName(format)) + ": " + what);
+        return makeError("cannot encode " + std::string(name) + " as JPEG: " + what);
     };
-    const char* oiioName = oiioFormatName(format);
-    if (!oiioName) return fail("not an OpenImageIO format");
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(oiioName);
+    if (format != "jpeg") {
+        return makeError("cannot encode " + std::string(name) + " as '" + std::string(format) +
+                         "': the OpenImageIO module writes only JPEG");
+    }
+    if (channels != 3 && channels != 4) return fail(std::to_string(channels) + " channels");
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("jpeg");
     if (!out) return fail(oiioError(out.get()));
     if (!out->supports("ioproxy")) return fail("this OpenImageIO cannot write to memory");
 
     // JPEG has no alpha channel.
-    const Image* source = &image;
-    Image rgb;
-    if (format == ImageFormat::Jpeg && image.hasAlpha()) {
-        rgb = Image::blank(image.width, image.height, 3);
-        for (size_t i = 0, n = size_t{image.width} * image.height; i < n; ++i) {
-            std::memcpy(&rgb.pixels[i * 3], &image.pixels[i * 4], 3);
-        }
-        source = &rgb;
+    std::vector<uint8_t> rgb;
+    if (channels == 4) {
+        size_t count = size_t{width} * height;
+        rgb.resize(count * 3);
+        for (size_t i = 0; i < count; ++i) std::memcpy(&rgb[i * 3], pixels + i * 4, 3);
+        pixels = rgb.data();
     }
-    OIIO::ImageSpec spec(int(source->width), int(source->height), int(source->channels),
-                         OIIO::TypeDesc::UINT8);
-    if (source->hasAlpha()) {
-        spec.alpha_channel = 3;
-        // Our alpha is straight already; without this OIIO would divide colour by alpha.
-        spec.attribute("oiio:UnassociatedAlpha", 1);
-    }
-    switch (format) {
-    case ImageFormat::Png:
-        spec.attribute("Creator", "RayStorm");
-        break;
-    case ImageFormat::Tga:
-        spec.attribute("compression", "none");
-        break;
-    case ImageFormat::Jpeg:
-        spec.attribute("Compression", "jpeg:75");
-        break;
-    case ImageFormat::Ilbm:
-        break;
-    }
+    OIIO::ImageSpec spec(int(width), int(height), 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("Compression", "jpeg:75");
     std::vector<unsigned char> buffer;
     OIIO::Filesystem::IOVecOutput proxy(buffer);
     void* proxyPointer = &proxy;
     spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxyPointer);
     // As for reading: the proxy gets the bytes, the name cannot be created.
-    if (!out->open(std::string("/dev/null/rs-image.") + oiioName, spec)) {
-        return fail(oiioError(out.get()));
-    }
-    if (!out->write_image(OIIO::TypeDesc::UINT8, source->pixels.data())) {
+    if (!out->open("/dev/null/rs-image.jpg", spec)) return fail(oiioError(out.get()));
+    if (!out->write_image(OIIO::TypeDesc::UINT8, pixels)) {
         std::string message = oiioError(out.get());
         out->close();
         return fail(message);
     }
     if (!out->close()) return fail(oiioError(out.get()));
-    return std::string(buffer.begin(), buffer.end());
+    uint8_t* file = sink.file(sink.host, buffer.size());
+    if (!file) return fail("no memory for the encoded file");
+    std::memcpy(file, buffer.data(), buffer.size());
+    return {};
 }
 
-} // namespace
+int report(const Expected<void>& result, const RsCodecSink& sink) {
+    if (result) return 1;
+    sink.fail(sink.host, result.error().message.c_str(), result.error().code);
+    return 0;
+}
 
-Expected<Image> decode(std::span<const uint8_t> bytes, std::string_view nameForMessages,
-                       std::string_view formatHint) {
+// After an exception: `lead` `name`: what it says, or a fixed text if even that cannot be built.
+int reportException(const RsCodecSink& sink, const char* lead, const char* name, const char* what,
+                    int code) {
     try {
-        return decodeUnguarded(bytes, nameForMessages, formatHint);
-    } catch (const std::exception& e) {
-        return makeError(std::string(nameForMessages) + ": OpenImageIO failed: " + e.what(),
-                         err::kPictureRead);
+        std::string message = std::string(lead) + name + ": OpenImageIO failed";
+        if (what) message += std::string(": ") + what;
+        sink.fail(sink.host, message.c_str(), code);
     } catch (...) {
-        return makeError(std::string(nameForMessages) + ": OpenImageIO failed", err::kPictureRead);
+        sink.fail(sink.host, "OpenImageIO failed", code);
+    }
+    return 0;
+}
+
+// The entry points catch everything: no exception may leave the module.
+int decodeEntry(const uint8_t* bytes, size_t size, const char* name, const char* formatHint,
+                const RsCodecSink* sink) {
+    try {
+        return report(decodeUnguarded(std::span(bytes, size), name, formatHint, *sink), *sink);
+    } catch (const std::exception& e) {
+        return reportException(*sink, "", name, e.what(), err::kPictureRead);
+    } catch (...) {
+        return reportException(*sink, "", name, nullptr, err::kPictureRead);
     }
 }
 
-Expected<std::string> encode(const Image& image, ImageFormat format,
-                             std::string_view nameForMessages) {
+int encodeEntry(const uint8_t* pixels, uint32_t width, uint32_t height, uint32_t channels,
+                const char* format, const char* name, const RsCodecSink* sink) {
     try {
-        return encodeUnguarded(image, format, nameForMessages);
+        return report(encodeUnguarded(pixels, width, height, channels, format, name, *sink), *sink);
     } catch (const std::exception& e) {
-        return makeError("cannot encode " + std::string(nameForMessages) +
-                         ": OpenImageIO failed: " + e.what());
+        return reportException(*sink, "cannot encode ", name, e.what(), 0);
     } catch (...) {
-        return makeError("cannot encode " + std::string(nameForMessages) + ": OpenImageIO failed");
+        return reportException(*sink, "cannot encode ", name, nullptr, 0);
     }
 }
 
-bool knowsExtension(std::string_view name) {
-    std::string extension = extensionOf(name);
-    if (extension.size() < 2) return false;
+int knowsExtensionEntry(const char* name) {
     try {
+        std::string extension = extensionOf(name);
+        if (extension.size() < 2) return 0;
         auto in = OIIO::ImageInput::create(extension.substr(1));
         if (!in) OIIO::geterror();
         return in != nullptr;
     } catch (...) {
-        return false;
+        return 0;
     }
 }
 
-} // namespace rs::oiio
+constexpr RsCodecModule kModule = {RS_CODEC_MODULE_ABI, decodeEntry, encodeEntry,
+                                   knowsExtensionEntry};
+
+} // namespace
+
+} // namespace rs
+
+extern "C" __attribute__((visibility("default"))) const RsCodecModule* rs_codec_module() {
+    return &rs::kModule;
+}
