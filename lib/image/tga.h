@@ -1,6 +1,7 @@
 // image: our own Truevision TGA encoder and decoder. Every length in a file is checked against
 // the bytes before it is used, and the pixels come out as OpenImageIO gave them before we read
-// TGA ourselves (the golden pictures and brushes depend on that).
+// TGA ourselves (brushes depend on that), but for colour maps that start past entry 0: there
+// OpenImageIO indexed past the map, and we follow the specification, as netpbm's tgatoppm does.
 #pragma once
 
 #include "base/expected.h"
