@@ -133,8 +133,9 @@ Expected<Image> decodeImage(std::span<const uint8_t> bytes, std::string_view nam
     if (byName == ImageFormat::Tga) return decodeTga(bytes, nameForMessages);
     // TGA is the one common format without a signature, and every format OpenImageIO reads by
     // signature breaks TGA's header rules, so TGA is tried first: a TGA never loads the module.
+    // A valid TGA header with broken data is a broken TGA, and its error says why.
     auto tga = decodeTga(bytes, nameForMessages);
-    if (tga) return tga;
+    if (tga || tga.error().code != err::kPictureFormat) return tga;
     std::string name(nameForMessages);
     if (!byName) {
         // Another format OIIO reads (BMP, TIFF, ...), by extension or by probing.

@@ -240,6 +240,11 @@ TEST(Tga, ReadByContentUnderAnUnknownExtension) {
     auto image = decodeImage(asBytes(file), "picture.dat");
     ASSERT_TRUE(image.ok()) << image.error().message;
     EXPECT_EQ(image->pixel(0, 0)[0], 0x30);
+    // Cut short, it is still reported as the TGA it is.
+    auto cut = decodeImage(asBytes(file.substr(0, file.size() - 1)), "picture.dat");
+    ASSERT_FALSE(cut.ok());
+    EXPECT_EQ(cut.error().message.rfind("picture.dat: truncated file", 0), 0u)
+        << cut.error().message;
 }
 
 } // namespace
