@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <png.h>
+#include <zlib.h>
 #include <vector>
 
 namespace rs {
@@ -138,6 +139,11 @@ bool writeAll(PngWriter& writer, const Image& image, png_bytep* rows) {
     png_set_IHDR(writer.png, writer.info, image.width, image.height, 8,
                  image.hasAlpha() ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // The Sub filter on every row and run-length deflate: on a 640×512 render 6 to 9 times as
+    // fast as libpng's defaults (every filter tried per row, level 6) for files 3 to 17 % larger
+    // (docs/performance.md); writing the picture is part of every frame a user waits for.
+    png_set_filter(writer.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_compression_strategy(writer.png, Z_RLE);
     char key[] = "Creator";
     char value[] = "RayStorm";
     png_text text{};

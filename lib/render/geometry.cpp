@@ -68,7 +68,8 @@ inline int highestBit(uint32_t m) {
 } // namespace
 
 // Per-ray constants, computed once per ray: the inverse direction and sign mask for the
-// cells, and the shear of the watertight triangle test (the dominant axis becomes z).
+// cells, and the shear of the watertight triangle test (the dominant axis becomes z). A scene
+// of planes and spheres without an octree needs neither (`full` false leaves them unset).
 struct RayData {
     float origin[3];
     float direction[3];
@@ -80,7 +81,7 @@ struct RayData {
     __m128 origin4, inv4;
 #endif
 
-    explicit RayData(const Ray& ray) {
+    RayData(const Ray& ray, bool full) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = ray.origin[a];
             // A denormal component would overflow 1/d to ∞ while the ray still crosses planes;
@@ -88,6 +89,13 @@ struct RayData {
             // this ray, brute force too, sees the flushed direction.
             float d = ray.direction[a];
             direction[a] = std::fabs(d) < FLT_MIN ? 0.0f : d;
+        }
+        if (full) complete();
+    }
+
+  private:
+    void complete() {
+        for (int a = 0; a < 3; ++a) {
             float reciprocal = 1.0f / direction[a];
             inv[a] = std::fabs(reciprocal) <= kMaxInverse ? reciprocal
                      : direction[a] < 0.0f                ? -kMaxInverse
@@ -563,11 +571,16 @@ SceneGeometry::SceneGeometry(const fb::Scene& scene, GeometryOptions options)
                 v.shortRefs = {o.short_refs()->data(), o.short_refs()->size()};
             groups_.push_back(v);
         }
+    // Octree walks need the rays' inverse directions, triangles their shear.
+    fullRays_ = std::any_of(groups_.begin(), groups_.end(), [&](const GroupView& g) {
+        return !g.triangles.empty() || (useOctree_ && g.octreeBuilt);
+    });
 }
 
 fb::Plane SceneGeometry::planeAt(uint32_t index, const ScenePose* pose) const {
     const fb::Plane& p = planes_[index];
-    const ActorPose* a = pose && !planeActors_.empty() ? pose->of(planeActors_[index]) : nullptr;
+    if (planeActors_.empty()) return p;
+    const ActorPose* a = pose ? pose->of(planeActors_[index]) : nullptr;
     if (!a) return p;
     glm::vec3 point = a->toWorld(toGlm(p.point())), normal = a->normalToWorld(toGlm(p.normal()));
     return fb::Plane(fb::Vec3(point.x, point.y, point.z), fb::Vec3(normal.x, normal.y, normal.z),
@@ -602,7 +615,7 @@ bool SceneGeometry::traceGroup(uint32_t g, const Ray& ray, const RayData& world,
     // direction not renormalised, so distances along it stay those of the world ray.
     const ActorPose* a = pose ? pose->of(gv.actor) : nullptr;
     std::optional<RayData> local;
-    if (a) local.emplace(Ray{a->toLocal(ray.origin), a->inverse * ray.direction});
+    if (a) local.emplace(Ray{a->toLocal(ray.origin), a->inverse * ray.direction}, fullRays_);
     const RayData& r = local ? *local : world;
     uint32_t sphereCount = static_cast<uint32_t>(gv.spheres.size());
     uint32_t excluded = ~0u;
@@ -642,7 +655,7 @@ template <bool AnyHit>
 bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId exclude,
                           std::span<const uint8_t> opaque, TraceCounters& counters,
                           const ScenePose* pose, const ShadowSubset* subset) const {
-    RayData world(ray);
+    RayData world(ray, fullRays_);
     // Nearest hits do not depend on the order of the tests (Nearest's keys), any-hit answers
     // neither, so a subset is tested in its own order.
     if (subset && !subset->all) {

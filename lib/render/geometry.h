@@ -221,6 +221,7 @@ class SceneGeometry {
     bool moves_ = false;
     std::vector<GroupView> groups_;
     bool useOctree_ = true;
+    bool fullRays_ = true; // rays need their inverse direction and shear (RayData)
     Kernels kernels_ = Kernels::Portable;
 };
 

@@ -4,6 +4,7 @@
 #include "texture/names.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -132,9 +133,16 @@ double starHash(const glm::dvec3& p) {
     return absoluteFraction(product);
 }
 
+// Whether fmod(cells, 2) != 0 for a sum of floors: true for odd integers, false for even ones
+// (every double of magnitude 2^53 or more is even), true for NaN and infinities (fmod gives NaN).
+bool oddCell(double cells) {
+    if (!std::isfinite(cells)) return true;
+    return std::fabs(cells) < 0x1p53 && (static_cast<int64_t>(cells) & 1) != 0;
+}
+
 void checker(const Parameters& P, const glm::dvec3& p, Patch& patch) {
     double cells = std::floor(p.x) + std::floor(p.y) + std::floor(p.z);
-    if (std::fmod(cells, 2.0) != 0.0) setColours(patch, coloursAt(P, 1));
+    if (oddCell(cells)) setColours(patch, coloursAt(P, 1));
 }
 
 void linear(const Parameters& P, const glm::dvec3& h, double sizeY, Patch& patch) {
