@@ -195,32 +195,22 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
                 total += w;
             }
         for (double& w : weights) w /= total;
-        const uint32_t cells = n * n;
         forRows([&](uint32_t row, RayCounts& local) {
             ScenePose& scratch = scratchPoses.local();
             for (uint32_t x = left; x <= right; ++x) {
                 if (!marked[size_t{row} * job.width() + x]) continue;
                 glm::dvec3 sum(0.0);
                 double cy = double(job.height()) - 1.0 - row;
+                // Without RANDJIT the seed changes nothing, the lens pairing included.
+                const uint64_t lensKey = pixelKey(jitter ? options.seed : 0, x, row);
                 for (uint32_t j = 0; j < n; ++j)
                     for (uint32_t i = 0; i < n; ++i) {
                         uint32_t s = j * n + i;
                         double px = x + offsets[i], py = cy + offsets[j];
                         auto makeRay = [&](const Camera& c) {
                             if (!lens) return c.ray(px, py);
-                            // Each sub-ray looks through its own cell of the lens, shuffled so
-                            // lens and pixel positions do not correlate.
-                            uint32_t cell = shuffledCell(s, cells, jitter ? options.seed : 0, x,
-                                                         row, SampleUse::LensCell);
-                            float u = jitter
-                                          ? random01(options.seed, x, row, s, 0, SampleUse::LensX)
-                                          : 0.5f;
-                            float v = jitter
-                                          ? random01(options.seed, x, row, s, 0, SampleUse::LensY)
-                                          : 0.5f;
-                            double a = 2.0 * ((cell % n) + u) / n - 1.0,
-                                   b = 2.0 * ((cell / n) + v) / n - 1.0;
-                            return c.lensRay(px, py, a, b, aperture, cam.focal_distance());
+                            glm::dvec2 l = lensPoint(i, j, n, lensKey, jitter);
+                            return c.lensRay(px, py, l.x, l.y, aperture, cam.focal_distance());
                         };
                         sum += weights[s] * overTime(x, row, s, scratch, local, makeRay);
                     }
