@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     bool list = false, quiet = false, stats = false;
     uint64_t seed = 0;
     uint32_t antialias = 0, softShadow = 0, reference = 0;
-    std::string compare, sampleMap, time, frames, stamps;
+    std::string compare, sampleMap, time, frames, stamps, softShadowMode;
     bool makefile = false;
     app.add_option("scene", input, "The scene file to render")->required();
     app.add_option("-C,--directory", directory,
@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
     app.add_option("--softshadow", softShadow,
                    "Render with this DISTRIB SOFTSHADOW instead of the job's (1..8)")
         ->check(CLI::Range(1, 8));
+    app.add_option("--softshadow-mode", softShadowMode,
+                   "Sample area lights on the whole grid or adaptively (DISTRIB ... ADAPTIVE) "
+                   "instead of as the job says: grid or adaptive")
+        ->check(CLI::IsMember({"grid", "adaptive"}));
     app.add_option("--reference", reference,
                    "Render a converged reference: N×N jittered samples in every pixel, each with "
                    "its own lens and light point")
@@ -160,6 +164,7 @@ int main(int argc, char** argv) {
         options.seed = seed;
         options.antialias = antialias;
         options.softShadow = softShadow;
+        if (!softShadowMode.empty()) options.adaptiveSoftShadow = softShadowMode == "adaptive";
         options.referenceSide = reference;
         options.timeFrom = timeFrom;
         options.timeTo = timeTo;

@@ -49,6 +49,7 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
     LightSampling lightSampling;
     lightSampling.side = options.softShadow > 0 ? options.softShadow : job.distrib_softshadow();
     lightSampling.jitter = job.world()->random_jitter();
+    lightSampling.adaptive = options.adaptiveSoftShadow.value_or(job.softshadow_adaptive());
     lightSampling.seed = options.seed;
     lightSampling.referenceSide = options.referenceSide;
     ShaderOptions shaderOptions;

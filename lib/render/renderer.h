@@ -24,6 +24,8 @@ struct RenderOptions {
     // Override the job's ANTIALIAS and DISTRIB SOFTSHADOW (0: the job's own).
     uint32_t antialias = 0;
     uint32_t softShadow = 0;
+    // Override the job's DISTRIB ... ADAPTIVE (rsrun --softshadow-mode).
+    std::optional<bool> adaptiveSoftShadow;
     // A converged reference (rsrun --reference N): every pixel with N×N jittered samples, each
     // with its own point of the lens (when APERTURE > 0) and of every area light. 0 = off.
     uint32_t referenceSide = 0;

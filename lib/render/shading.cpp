@@ -3,6 +3,7 @@
 #include "render/sampling.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
@@ -104,7 +105,7 @@ float lengthInFog(const Ray& ray, float length, float height) {
 
 RayCounts& RayCounts::operator+=(const RayCounts& o) {
     primary += o.primary, shadow += o.shadow, reflected += o.reflected, refracted += o.refracted;
-    shadowSkipped += o.shadowSkipped;
+    shadowSkipped += o.shadowSkipped, shadowInferred += o.shadowInferred;
     trace.nodeVisits += o.trace.nodeVisits;
     trace.primitiveTests += o.trace.primitiveTests;
     return *this;
@@ -307,6 +308,82 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
     }
 }
 
+// DISTRIB SOFTSHADOW ... ADAPTIVE: the grid splits in four blocks (sharing its middle row and
+// column), and each block's corner cells are traced; where all four let through the same light,
+// the cells inside are taken to as well, and where they differ the block splits again, down to
+// blocks of 2×2, which are traced whole. The sum runs over the cells in grid order as the fixed
+// grid's does, so where every cell is traced the result is the grid's.
+template <class Aim, class Shadow>
+Color Shader::adaptiveArea(uint32_t side, Aim&& aim, Shadow&& shadow, bool uniform, Color colour,
+                           RayCounts& counts) const {
+    constexpr uint32_t kMaxCells = 64;
+    // The whole grid's four corners lie on the disk's rim and miss a blocker before its middle,
+    // so the first split is always made: the corners, edge middles and centre come first.
+    constexpr int kFirstLevel = 1;
+    using SampleType = decltype(aim(0u));
+    std::array<SampleType, kMaxCells> aimed{};
+    std::array<Color, kMaxCells> through{};
+    std::array<uint8_t, kMaxCells> known{}; // 0: not yet, 1: traced, 2: taken from its block
+    const uint32_t samples = side * side;
+    // Without fall-off and away from the light every cell brings `colour`, so only the traced
+    // ones need their point on the disk.
+    std::array<uint8_t, kMaxCells> aimedYet{};
+    auto sampleOf = [&](uint32_t k) -> const SampleType& {
+        if (!aimedYet[k]) aimed[k] = aim(k), aimedYet[k] = 1;
+        return aimed[k];
+    };
+    auto trace = [&](uint32_t k) {
+        if (known[k] == 1) return;
+        const SampleType& sm = sampleOf(k);
+        through[k] = sm.lit ? shadow(sm, Color(1.0f)) : Color(0.0f);
+        known[k] = 1;
+    };
+    auto block = [&](auto&& self, uint32_t i0, uint32_t i1, uint32_t j0, uint32_t j1,
+                     int level) -> void {
+        if (i1 - i0 <= 1 && j1 - j0 <= 1) {
+            for (uint32_t j = j0; j <= j1; ++j)
+                for (uint32_t i = i0; i <= i1; ++i) trace(j * side + i);
+            return;
+        }
+        const uint32_t corners[4] = {j0 * side + i0, j0 * side + i1, j1 * side + i0,
+                                     j1 * side + i1};
+        bool agree = true;
+        for (uint32_t c : corners) {
+            trace(c);
+            agree = agree && sampleOf(c).lit && through[c] == through[corners[0]];
+        }
+        if (agree && level >= kFirstLevel) {
+            for (uint32_t j = j0; j <= j1; ++j)
+                for (uint32_t i = i0; i <= i1; ++i)
+                    if (known[j * side + i] != 1) {
+                        through[j * side + i] = through[corners[0]];
+                        known[j * side + i] = 2;
+                    }
+            return;
+        }
+        uint32_t im = i1 - i0 > 1 ? (i0 + i1) / 2 : i1, jm = j1 - j0 > 1 ? (j0 + j1) / 2 : j1;
+        for (auto [a0, a1] : {std::pair{i0, im}, std::pair{im, i1}}) {
+            if (a0 == a1 && im == i1 && a0 != i0) continue; // not split along i
+            for (auto [b0, b1] : {std::pair{j0, jm}, std::pair{jm, j1}}) {
+                if (b0 == b1 && jm == j1 && b0 != j0) continue;
+                self(self, a0, a1, b0, b1, level + 1);
+            }
+        }
+    };
+    block(block, 0, side - 1, 0, side - 1, 0);
+    Color sum(0.0f);
+    for (uint32_t k = 0; k < samples; ++k) {
+        if (known[k] == 2) ++counts.shadowInferred;
+        if (uniform && known[k] == 2) {
+            sum += colour * through[k];
+            continue;
+        }
+        const SampleType& sm = sampleOf(k);
+        if (sm.lit) sum += sm.light * through[k];
+    }
+    return sum / static_cast<float>(samples);
+}
+
 Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
                             const glm::vec3& g, const glm::vec3& t, Color colour, bool shadowed,
                             float offset, PrimitiveId self, const Path& path,
@@ -330,23 +407,34 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
     // within `offset` of h on either side.
     ShadowSubset subset;
     const ShadowSubset* reach = nullptr;
-    if (area && samples > 1 && shortcuts_) {
-        geometry_.shadowSubset(h, 2.0f * offset, light.position, light.size, self, path.pose,
-                               subset);
-        reach = &subset;
-        // Nothing in reach and no fall-off: every sample brings the whole colour, if no point
-        // of the disk can be where h is.
+    bool nowhereNear = false; // no point of the disk can be where h is
+    if (area && samples > 1) {
         glm::dvec3 toLight = glm::dvec3(light.position) - glm::dvec3(h);
-        if (subset.empty() && !(light.falloff > kEpsilon) &&
-            glm::length(toLight) > 1.001 * double(light.size) + 1e-5 * glm::length(toLight)) {
-            counts.shadowSkipped += samples;
-            Color sum(0.0f);
-            for (uint32_t k = 0; k < samples; ++k) sum += colour;
-            return sum / static_cast<float>(samples);
+        nowhereNear =
+            glm::length(toLight) > 1.001 * double(light.size) + 1e-5 * glm::length(toLight);
+        if (shortcuts_) {
+            geometry_.shadowSubset(h, 2.0f * offset, light.position, light.size, self, path.pose,
+                                   subset);
+            reach = &subset;
+            // Nothing in reach and no fall-off: every sample brings the whole colour.
+            if (subset.empty() && !(light.falloff > kEpsilon) && nowhereNear) {
+                counts.shadowSkipped += samples;
+                Color sum(0.0f);
+                for (uint32_t k = 0; k < samples; ++k) sum += colour;
+                return sum / static_cast<float>(samples);
+            }
         }
     }
-    Color sum(0.0f);
-    for (uint32_t k = 0; k < samples; ++k) {
+    // Sample k: where on the disk it aims, and the light it brings before shadows (none when it
+    // is beyond the fall-off or where h is).
+    struct Sample {
+        glm::vec3 fromLight{0.0f};
+        float dist = 0.0f;
+        Color light{0.0f};
+        bool lit = false;
+    };
+    auto aim = [&](uint32_t k) {
+        Sample sm;
         glm::vec3 position = light.position;
         if (area) {
             uint32_t n = side, cell = k;
@@ -365,26 +453,37 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
             glm::vec2 q = diskPoint(cell % n, cell / n, n, a, b);
             position += light.size * (q.x * u + q.y * v);
         }
-        glm::vec3 fromLight = h - position;
-        float dist = glm::length(fromLight);
-        if (!(dist > 0.0f)) continue;
-        Color lc = colour;
+        sm.fromLight = h - position;
+        sm.dist = glm::length(sm.fromLight);
+        if (!(sm.dist > 0.0f)) return sm;
+        sm.light = colour;
         if (light.falloff > kEpsilon) {
-            float f = 1.0f - dist / light.falloff;
-            if (f <= 0.0f) continue;
-            lc *= f;
+            float f = 1.0f - sm.dist / light.falloff;
+            if (f <= 0.0f) return sm;
+            sm.light *= f;
         }
-        if (shadowed) {
-            if (reach && reach->empty()) {
-                ++counts.shadowSkipped;
-            } else {
-                glm::vec3 toLight = -fromLight / dist;
-                glm::vec3 faces = glm::dot(toLight, g) >= 0.0f ? g : -g;
-                lc = transmitted(h + offset * faces, toLight, dist, self, lc, counts, path.pose,
-                                 reach);
-            }
+        sm.lit = true;
+        return sm;
+    };
+    // What of `lc` gets through from the sample's point to h.
+    auto shadow = [&](const Sample& sm, Color lc) {
+        if (reach && reach->empty()) {
+            ++counts.shadowSkipped;
+            return lc;
         }
-        sum += lc;
+        glm::vec3 toLight = -sm.fromLight / sm.dist;
+        glm::vec3 faces = glm::dot(toLight, g) >= 0.0f ? g : -g;
+        return transmitted(h + offset * faces, toLight, sm.dist, self, lc, counts, path.pose,
+                           reach);
+    };
+    if (area && ls.adaptive && samples > 4)
+        return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kEpsilon),
+                            colour, counts);
+    Color sum(0.0f);
+    for (uint32_t k = 0; k < samples; ++k) {
+        Sample sm = aim(k);
+        if (!sm.lit) continue;
+        sum += shadowed ? shadow(sm, sm.light) : sm.light;
     }
     return sum / static_cast<float>(samples);
 }
@@ -433,12 +532,15 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         } else if (light.kind == fb::LightKind::Directional) {
             if (glm::dot(t, light.direction) <= 0.0f) continue;
         }
+        // A light behind the surface adds nothing unless the surface is translucent: it needs
+        // no shadow rays.
+        float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
+        if (!(cosine > 0.0f) && !(s.transluc > kEpsilon)) continue;
         bool shadowed = light.shadow && !quick_ && !s.bright;
         lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path,
                            counts);
         if (!anyAbove(lc, kEpsilon)) continue;
 
-        float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
         if (cosine > 0.0f) {
             c += cosine * lc * s.diffuse;
             if (s.refexp > kEpsilon) {

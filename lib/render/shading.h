@@ -82,8 +82,9 @@ struct ActorTracks {
 
 // How the shader samples area lights.
 struct LightSampling {
-    uint32_t side = 1;   // DISTRIB SOFTSHADOW: side×side shadow rays per light
-    bool jitter = false; // RANDJIT: a random point in each cell instead of its centre
+    uint32_t side = 1;     // DISTRIB SOFTSHADOW: side×side shadow rays per light
+    bool jitter = false;   // RANDJIT: a random point in each cell instead of its centre
+    bool adaptive = false; // DISTRIB ... ADAPTIVE: refine only where the shadow test differs
     uint64_t seed = 0;
     // Reference renders: one shadow ray per light and primary sample, in a shuffled cell of a
     // referenceSide×referenceSide grid, jittered. 0 = off.
@@ -95,6 +96,8 @@ struct RayCounts {
     uint64_t primary = 0, shadow = 0, reflected = 0, refracted = 0;
     // Shadow rays towards an area light that needed no test: nothing lay in the light's cone.
     uint64_t shadowSkipped = 0;
+    // Cells of an adaptive area light taken from the traced cells around them.
+    uint64_t shadowInferred = 0;
     TraceCounters trace;
     RayCounts& operator+=(const RayCounts& o);
 };
@@ -157,6 +160,11 @@ class Shader {
     Color lightReaching(const Light& light, uint32_t lightIndex, const glm::vec3& h,
                         const glm::vec3& g, const glm::vec3& t, Color colour, bool shadowed,
                         float offset, PrimitiveId self, const Path& path, RayCounts& counts) const;
+    // The adaptive area light's refinement over the side×side cells: `aim(k)` places cell k on
+    // the disk, `shadow(sample, light)` traces it; `uniform`: every lit cell brings `colour`.
+    template <class Aim, class Shadow>
+    Color adaptiveArea(uint32_t side, Aim&& aim, Shadow&& shadow, bool uniform, Color colour,
+                       RayCounts& counts) const;
     // A light as it stands in `pose`.
     Light lightAt(const Light& light, const ScenePose* pose) const;
     Color fogHit(const Ray& ray, float distance, const Color& c) const;

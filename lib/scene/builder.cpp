@@ -495,13 +495,14 @@ struct CommandTable {
             b.settings_.antialias = a;
             return {};
         });
-        add("DISTRIB", "SAMPLES/N,SOFTSHADOW/N", [](B& b, const C& c) -> Reply {
+        add("DISTRIB", "SAMPLES/N,SOFTSHADOW/N,ADAPTIVE/S", [](B& b, const C& c) -> Reply {
             int64_t s = c.integer("SAMPLES", 1), ss = c.integer("SOFTSHADOW", 1);
             if (s < 1 || s > 8) fail("SAMPLES must be 1..8", err::kDistrib, c.item("SAMPLES"));
             if (ss < 1 || ss > 8)
                 fail("SOFTSHADOW must be 1..8", err::kDistrib, c.item("SOFTSHADOW"));
             b.settings_.distribSamples = static_cast<uint32_t>(s);
             b.settings_.distribSoftShadow = static_cast<uint32_t>(ss);
+            b.settings_.adaptiveSoftShadow = c.flag("ADAPTIVE");
             return {};
         });
         add("STARTRENDER",

@@ -181,6 +181,7 @@ struct Job {
     Antialias antialias;
     uint32_t distribSamples = 1;
     uint32_t distribSoftShadow = 1;
+    bool adaptiveSoftShadow = false; // DISTRIB ... ADAPTIVE
     bool quick = false;
     float timeFrom = 0.0f;
     float timeTo = 0.0f;

@@ -139,7 +139,7 @@ flatbuffers::Offset<fb::Job> writeJob(flatbuffers::FlatBufferBuilder& fbb, const
     return fb::CreateJob(fbb, j.scene, j.width, j.height, camera, world, antialias,
                          j.distribSamples, j.distribSoftShadow, j.quick, j.timeFrom, j.timeTo,
                          j.left, j.top, j.right, j.bottom, j.hyperstep, fbb.CreateVector(outputs),
-                         j.sourceLine);
+                         j.sourceLine, j.adaptiveSoftShadow);
 }
 
 } // namespace
