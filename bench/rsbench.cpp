@@ -230,46 +230,13 @@ class Bench {
             if (!o_.only.empty() && s.name.find(o_.only) == std::string::npos) continue;
             benchScene(s);
         }
-        machine_ = machine();
+        machine_ = machineDescription();
         printTable();
         writeCsv();
         return 0;
     }
 
   private:
-    // The processor the figures come from: ratios against Embree move with it (Embree picks
-    // its widest kernels at run time, and the walk's instruction mix suits some cores better).
-    static std::string machine() {
-        std::ifstream f("/proc/cpuinfo");
-        std::string line, name = "unknown processor", family = "?", model = "?", flags;
-        unsigned cores = 0;
-        auto value = [](const std::string& l) {
-            size_t colon = l.find(':');
-            return colon == std::string::npos ? std::string()
-                                              : l.substr(l.find_first_not_of(" \t", colon + 1));
-        };
-        while (std::getline(f, line)) {
-            if (line.rfind("processor", 0) == 0) ++cores;
-            if (cores != 1) continue;
-            if (line.rfind("model name", 0) == 0)
-                name = value(line);
-            else if (line.rfind("cpu family", 0) == 0)
-                family = value(line);
-            else if (line.rfind("model\t", 0) == 0)
-                model = value(line);
-            else if (line.rfind("flags", 0) == 0)
-                flags = " " + value(line) + " ";
-        }
-        auto has = [&](const char* flag) {
-            return flags.find(" " + std::string(flag) + " ") != std::string::npos;
-        };
-        return name + " (family " + family + ", model " + model + "), " + std::to_string(cores) +
-               " cores, " +
-               (has("avx512f") ? "AVX-512"
-                : has("avx2")  ? "AVX2 without AVX-512"
-                               : "no AVX2");
-    }
-
     void benchScene(BenchScene& b) {
         std::cerr << "rsbench: " << b.name << "\n";
         const scene::Group& g = b.program.scenes[0].group;
@@ -570,7 +537,7 @@ class Bench {
 
     Options o_;
     std::string dir_;
-    std::string machine_; // machine(), read once
+    std::string machine_; // machineDescription(), read once
     std::vector<Row> rows_;
 };
 
@@ -584,18 +551,6 @@ constexpr const char* kUsage =
     "usage: rsbench [--out DIR] [--csv FILE] [--sizes N,N,...] [--spd 0|1] [--povray 0|1]\n"
     "               [--passes N] [--rounds N] [--width W] [--height H] [--only NAME]\n"
     "Every option takes a value; docs/performance.md says what each one does.\n";
-
-// The value of --key as a whole number from 1 to `most`, or nothing after saying what is wrong.
-std::optional<uint32_t> positive(const std::string& key, const std::string& text, uint32_t most) {
-    uint32_t value = 0;
-    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || value == 0 || value > most) {
-        std::cerr << "rsbench: --" << key << " takes a whole number from 1 to " << most << ", not '"
-                  << text << "'\n";
-        return std::nullopt;
-    }
-    return value;
-}
 
 } // namespace
 
@@ -641,7 +596,8 @@ int main(int argc, char** argv) {
         std::string item;
         while (std::getline(s, item, ',')) {
             if (item.empty()) continue;
-            std::optional<uint32_t> size = positive("sizes", item, 100'000'000);
+            std::optional<uint32_t> size =
+                rs::bench::wholeNumber("rsbench", "sizes", item, 100'000'000);
             if (!size) return 2;
             o.sizes.push_back(*size);
         }
@@ -655,13 +611,13 @@ int main(int argc, char** argv) {
     if (a.count("povray")) o.povray = a["povray"] == "1";
     for (auto [key, field] : {std::pair{"passes", &o.passes}, std::pair{"rounds", &o.rounds}})
         if (a.count(key)) {
-            std::optional<uint32_t> v = positive(key, a[key], 1000);
+            std::optional<uint32_t> v = rs::bench::wholeNumber("rsbench", key, a[key], 1000);
             if (!v) return 2;
             *field = static_cast<int>(*v);
         }
     for (auto [key, field] : {std::pair{"width", &o.width}, std::pair{"height", &o.height}})
         if (a.count(key)) {
-            std::optional<uint32_t> v = positive(key, a[key], 16384);
+            std::optional<uint32_t> v = rs::bench::wholeNumber("rsbench", key, a[key], 16384);
             if (!v) return 2;
             *field = *v;
         }
