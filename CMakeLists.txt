@@ -14,6 +14,7 @@ option(RS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 option(RS_TESTS "Build the tests" ON)
 option(RS_BENCH "Build the octree benchmark (needs Embree; tools/bench)" OFF)
 option(RS_ACCURACY "Build the speed-against-accuracy chart driver (tools/accuracy)" OFF)
+option(RS_BENCH_SCENES "Build the benchmark of our own scenes against POV-Ray (tools/bench --scenes)" OFF)
 
 include(cmake/Dependencies.cmake)
 
@@ -39,7 +40,7 @@ add_subdirectory(schema)
 add_subdirectory(lib)
 add_subdirectory(rsc)
 add_subdirectory(rsrun)
-if(RS_BENCH OR RS_ACCURACY)
+if(RS_BENCH OR RS_ACCURACY OR RS_BENCH_SCENES)
   add_subdirectory(bench)
 endif()
 

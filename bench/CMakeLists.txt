@@ -22,3 +22,14 @@ if(RS_ACCURACY)
   add_executable(rsaccuracy accuracy/rsaccuracy.cpp accuracy/pov_scene.cpp)
   target_link_libraries(rsaccuracy PRIVATE rs_bench_child rs_compiler rs_render rs_sceneio rs_image CLI11::CLI11)
 endif()
+
+# RayStorm's own scenes against POV-Ray (tools/bench --scenes, -DRS_BENCH_SCENES=ON): rsc once,
+# then rsrun and povray in turn as whole processes, CPU and wall time. Needs no Embree.
+if(RS_BENCH_SCENES)
+  add_executable(rsscenes rsscenes.cpp)
+  target_link_libraries(rsscenes PRIVATE rs_bench_child rs_sceneio rs_image)
+  target_compile_definitions(rsscenes PRIVATE RS_RSC_PATH="$<TARGET_FILE:rsc>"
+                                              RS_RSRUN_PATH="$<TARGET_FILE:rsrun>"
+                                              RS_BENCH_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  add_dependencies(rsscenes rsc rsrun)
+endif()
