@@ -23,6 +23,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rs::bench {
@@ -113,6 +114,16 @@ std::string povrayVersion(const std::string& dir) {
     return "unknown POV-Ray version";
 }
 
+// The width and height of the compiled scene's only job.
+Expected<std::pair<uint32_t, uint32_t>> pictureSize(const std::string& rsb) {
+    auto file = sceneio::SceneFile::open(rsb);
+    if (!file) return file.error();
+    if (!file->root().jobs() || file->root().jobs()->size() != 1)
+        return makeError("a benchmark scene must have exactly one STARTRENDER");
+    const fb::Job& job = *file->root().jobs()->Get(0);
+    return std::pair{job.width(), job.height()};
+}
+
 // Both pictures next to each other, rsrun's on the left.
 Image sideBySide(const Image& ours, const Image& pov) {
     Image out = Image::blank(ours.width + pov.width, std::max(ours.height, pov.height));
@@ -169,20 +180,14 @@ class SceneBench {
         rows_.push_back(rscRow);
 
         // POV-Ray is told the picture size the compiled scene has, so both render the same.
-        auto file = sceneio::SceneFile::open(rsb);
-        if (!file) {
-            std::cerr << "rsscenes: " << file.error().message << "\n";
+        auto size = pictureSize(rsb);
+        if (!size) {
+            std::cerr << "rsscenes: " << ray << ": " << size.error().message << "\n";
             ++failures_;
             return;
         }
-        if (!file->root().jobs() || file->root().jobs()->size() != 1) {
-            std::cerr << "rsscenes: " << ray << " must have exactly one STARTRENDER\n";
-            ++failures_;
-            return;
-        }
-        const fb::Job& job = *file->root().jobs()->Get(0);
-        const std::string width = std::to_string(job.width()),
-                          height = std::to_string(job.height());
+        const std::string width = std::to_string(size->first),
+                          height = std::to_string(size->second);
 
         for (uint32_t threads : o_.threads) {
             const std::string th = std::to_string(threads);
