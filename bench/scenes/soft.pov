@@ -1,7 +1,7 @@
 // Benchmark scene (tools/bench --scenes): soft.ray written by hand for POV-Ray 3.7, with the
 // same camera, objects, light, surfaces and samples: an 8x8 jittered area light and 16 lens
-// samples in every pixel. Where POV-Ray needs other words for what RayStorm
-// computes, a comment says why; docs/performance.md shows both pictures side by side.
+// samples in every pixel. Where POV-Ray needs other words for what RayStorm computes, a comment
+// says why; docs/performance.md shows both pictures side by side.
 #version 3.7;
 
 global_settings {
