@@ -1,4 +1,5 @@
 #include "import/mesh_builder.h"
+#include "math/tolerances.h"
 
 #include <cmath>
 #include <cstring>
@@ -8,13 +9,7 @@
 namespace rs::import {
 
 bool isDegenerate(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-    glm::dvec3 ab = b - a, ac = c - a;
-    double lab = glm::length(ab), lac = glm::length(ac);
-    double area = glm::length(glm::cross(ab, ac));
-    if (!std::isfinite(area) || !std::isfinite(lab) || !std::isfinite(lac)) return true;
-    if (lab == 0 || lac == 0 || glm::length(c - b) == 0) return true;
-    // 1e-7 is below float resolution: such a triangle has no usable normal.
-    return area <= 1e-7 * lab * lac;
+    return tolerance::degenerateTriangle(a, b, c);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "lower/lower.h"
 
+#include "math/tolerances.h"
+
 #include <algorithm>
 #include <cstring>
 #include <unordered_map>
@@ -35,8 +37,6 @@ constexpr size_t kBytesPerPrimitiveBudget = 48;
 constexpr size_t kSphereBytes = 20, kVec3Bytes = 12, kTriangleBytes = 16, kCellBytes = 8,
                  kRefBytes = 4;
 
-// RayStorm's engine-wide epsilon: a colour channel at most this is zero to the renderer.
-constexpr float kColourEpsilon = 1e-6f;
 
 } // namespace
 
@@ -44,7 +44,7 @@ SurfaceTraits surfaceTraits(const scene::Surface& s) {
     SurfaceTraits traits;
     const scene::Color& t = s.transpar;
     // NaN is not above the epsilon, and the renderer treats it as opaque too.
-    traits.transmits = t.r > kColourEpsilon || t.g > kColourEpsilon || t.b > kColourEpsilon;
+    traits.transmits = t.r > tolerance::kZero || t.g > tolerance::kZero || t.b > tolerance::kZero;
     // Brushes apply before textures and both see what the others left; a filter that none can
     // raise above its incoming value stays at most the surface's own.
     for (const scene::Brush& b : s.brushes) {

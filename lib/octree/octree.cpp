@@ -1,4 +1,5 @@
 #include "octree/octree.h"
+#include "math/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -317,11 +318,11 @@ Octree build(const Input& input, const Options& options) {
         bounds.hi = glm::max(bounds.hi, b.hi);
     }
     tree.content = bounds;
-    // RayStorm widens an extent thinner than 1e-3 by 1e-3 on each side.
+    // RayStorm widens an extent thinner than tolerance::kThinExtent by as much on each side.
     for (int a = 0; a < 3; ++a) {
-        if (bounds.hi[a] - bounds.lo[a] < 1e-3f) {
-            bounds.lo[a] -= 1e-3f;
-            bounds.hi[a] += 1e-3f;
+        if (bounds.hi[a] - bounds.lo[a] < tolerance::kThinExtent) {
+            bounds.lo[a] -= tolerance::kThinExtent;
+            bounds.hi[a] += tolerance::kThinExtent;
         }
     }
     // A primitive within this margin of a cell counts as touching it. It covers the rounding
@@ -331,7 +332,7 @@ Octree build(const Input& input, const Options& options) {
     float size = std::max({extent.x, extent.y, extent.z});
     glm::vec3 magnitude = glm::max(glm::abs(bounds.lo), glm::abs(bounds.hi));
     float scale = std::max({size, magnitude.x, magnitude.y, magnitude.z});
-    double margin = std::ldexp(double(scale), -20);
+    double margin = std::ldexp(double(scale), tolerance::kCellMarginExponent);
     // The root is a cube, so every cell is one and each child has a quarter of its parent's
     // surface area.
     float side = size + 4.0f * static_cast<float>(margin);

@@ -1,4 +1,5 @@
 #include "render/geometry.h"
+#include "schema/encoding.h"
 
 #include "octree/octree.h"
 
@@ -26,15 +27,8 @@ namespace rs::render {
 
 namespace {
 
-// Child intervals come from their parent's by halving, (t0 + t1) / 2, which rounds once per
-// level. Each axis interval is widened by this fraction of the root's largest |t| on that
-// axis: more than the (kMaxDepth + 3) ulps the root's slab test and the halvings can cost, so
-// a cell the ray touches is never skipped (the idea of Ize 2013, for the parametric walk of
-// Revelles et al. 2000).
-constexpr float kWiden = 0x1p-18f;
-// A direction component of zero has no reciprocal; this stands in for it (with its sign), so
-// that every plane crossing is finite and halving never meets ∞ − ∞.
-constexpr float kMaxInverse = 1e30f;
+using tolerance::kMaxInverse;
+using tolerance::kWalkWiden;
 // At most seven siblings wait per level (the nearest child is walked at once).
 constexpr int kStackSize = 7 * octree::kMaxDepth + 1;
 
@@ -214,12 +208,15 @@ bool hitSphere(const fb::Sphere& s, const RayData& r, float tMin, float& t) {
 }
 
 bool hitPlane(const fb::Plane& p, const RayData& r, float tMin, float& t) {
-    glm::vec3 n = toGlm(p.normal());
-    glm::vec3 d(r.direction[0], r.direction[1], r.direction[2]);
-    glm::vec3 o(r.origin[0], r.origin[1], r.origin[2]);
-    float denom = glm::dot(n, d);
-    if (denom == 0.0f) return false;
-    float hitT = glm::dot(n, toGlm(p.point()) - o) / denom;
+    // In double, as spheres: a plane's point may lie far from where the ray meets it, and the
+    // float products of the two would lose the distance to cancellation.
+    glm::dvec3 n(p.normal().x(), p.normal().y(), p.normal().z());
+    glm::dvec3 d(r.direction[0], r.direction[1], r.direction[2]);
+    glm::dvec3 o(r.origin[0], r.origin[1], r.origin[2]);
+    double denom = glm::dot(n, d);
+    if (denom == 0.0) return false;
+    float hitT = static_cast<float>(
+        glm::dot(n, glm::dvec3(p.point().x(), p.point().y(), p.point().z()) - o) / denom);
     if (!(hitT > tMin)) return false;
     t = hitT;
     return true;
@@ -249,7 +246,7 @@ inline bool offerTriangle(const GroupQuery& q, uint32_t ref, float t, float b1, 
                           Nearest& best) {
     uint32_t index = ref - q.sphereCount;
     if constexpr (AnyHit) {
-        return best.meets(t, q.opaqueSurface(q.view.triangles[index].surface_flags() & 0x7FFFFFFFu));
+        return best.meets(t, q.opaqueSurface(fb::triangleSurface(q.view.triangles[index].surface_flags())));
     } else {
         if (best.better(t, q.keyBase | ref))
             best.take(t, q.keyBase | ref, {PrimitiveKind::Triangle, q.group, index}, b1, b2);
@@ -367,7 +364,7 @@ inline bool rootInterval(const GroupView& gv, const RayData& r, float tMin, floa
         float farPlane = negative ? gv.boundsLo[a] : gv.boundsHi[a];
         root.t0[a] = (nearPlane - r.origin[a]) * r.inv[a];
         root.t1[a] = (farPlane - r.origin[a]) * r.inv[a];
-        root.widen[a] = std::max(std::fabs(root.t0[a]), std::fabs(root.t1[a])) * kWiden;
+        root.widen[a] = std::max(std::fabs(root.t0[a]), std::fabs(root.t1[a])) * kWalkWiden;
     }
     // The content box's crossings, widened as the cells' are: every primitive lies in the box,
     // so no hit is found outside it.
@@ -722,6 +719,10 @@ double maxAbs(const glm::dvec3& v) {
     return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
 }
 
+float maxAbs(const glm::vec3& v) {
+    return std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+}
+
 } // namespace
 
 void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::vec3& lightCenter,
@@ -737,10 +738,10 @@ void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::
     const glm::dvec3 axis = (l - h) / length;
     // What the float arithmetic of the rays can add to their spread: the shadow rays' origins,
     // directions and disk points are rounded to float (relative 6e-8 each, a few times over),
-    // and the tests below to double; 1e-5 of every magnitude involved covers it many times.
+    // and the tests below to double (tolerance::kConeMargin).
     const double scale = maxAbs(h) + maxAbs(l) + length + radius;
     auto keep = [&](const glm::dvec3& centre, double r) {
-        double margin = slack + 1e-5 * (scale + maxAbs(centre) + r);
+        double margin = slack + tolerance::kConeMargin * (scale + maxAbs(centre) + r);
         return !(outsideCone(h, axis, length, radius, centre) > r + margin);
     };
     for (uint32_t i = 0; i < planes_.size(); ++i) {
@@ -750,7 +751,7 @@ void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::
         double nl = glm::length(n);
         // A segment crosses the plane only between points on its two sides; the apex moves at
         // most `slack` and every disk point lies within `radius` of the light's centre.
-        double margin = 1e-5 * (scale + maxAbs(q)) * nl;
+        double margin = tolerance::kConeMargin * (scale + maxAbs(q)) * nl;
         double atApex = glm::dot(n, h - q), atLight = glm::dot(n, l - q);
         double reachApex = slack * nl + margin, reachLight = radius * nl + margin;
         bool above = atApex > reachApex && atLight > reachLight;
@@ -793,16 +794,23 @@ void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::
 SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit,
                                          const ScenePose* pose) const {
     SurfacePoint sp;
-    sp.position = ray.origin + hit.t * ray.direction;
     const PrimitiveId& hid = hit.primitive;
-    // For a moved group, work in its time-0 frame and carry the results back out.
+    // For a moved group, work in its time-0 frame and carry the results back out; the float
+    // transform adds its own rounding to the point's.
     const ActorPose* a = nullptr;
     if (pose && (hid.kind == PrimitiveKind::Sphere || hid.kind == PrimitiveKind::Triangle))
         a = pose->of(groups_[hid.group].actor);
     if (a) {
         Ray local{a->toLocal(ray.origin), a->inverse * ray.direction};
         SurfacePoint l = surfacePoint(local, hit, nullptr);
-        l.position = a->toWorld(l.position);
+        glm::vec3 moved = a->linear * l.position;
+        float stretch = 0.0f; // the largest row sum of |linear|: how far it can carry an error
+        for (int r = 0; r < 3; ++r)
+            stretch = std::max(stretch, std::fabs(a->linear[0][r]) + std::fabs(a->linear[1][r]) +
+                                            std::fabs(a->linear[2][r]));
+        l.position = moved + a->translation;
+        l.error = stretch * l.error +
+                  tolerance::kPointRounding * (maxAbs(moved) + maxAbs(a->translation));
         l.geometricNormal = a->normalToWorld(l.geometricNormal);
         l.shadingNormal = a->normalToWorld(l.shadingNormal);
         return l;
@@ -813,18 +821,38 @@ SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit,
         float len = glm::length(n);
         return len > 0.0f && std::isfinite(len) ? n / len : -ray.direction;
     };
+    // Planes and spheres: the point along the ray, worked out in double and projected onto the
+    // surface, then rounded once; so its error is half an ulp of its own coordinates, whatever
+    // the magnitude of the ray's origin or of the distance travelled.
+    const glm::dvec3 along = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     const PrimitiveId& id = hit.primitive;
     switch (id.kind) {
     case PrimitiveKind::Plane: {
         const fb::Plane p = planeAt(id.index, pose);
+        glm::dvec3 n(toGlm(p.normal())), q(toGlm(p.point()));
+        double nn = glm::dot(n, n);
+        glm::dvec3 on = nn > 0.0 ? along - n * (glm::dot(n, along - q) / nn) : along;
+        sp.position = glm::vec3(on);
         sp.geometricNormal = sp.shadingNormal = toGlm(p.normal());
         sp.surface = p.surface();
+        sp.error = tolerance::kPointRounding * maxAbs(sp.position);
         break;
     }
     case PrimitiveKind::Sphere: {
         const fb::Sphere& s = groups_[id.group].spheres[id.index];
-        sp.geometricNormal = sp.shadingNormal = unitOr(sp.position - toGlm(s.center()));
+        glm::dvec3 c(toGlm(s.center()));
+        glm::dvec3 v = along - c;
+        double len = glm::length(v);
+        if (len > 0.0 && std::isfinite(len)) {
+            glm::dvec3 unit = v / len;
+            sp.position = glm::vec3(c + std::fabs(double(s.radius())) * unit);
+            sp.geometricNormal = sp.shadingNormal = glm::vec3(unit);
+        } else {
+            sp.position = glm::vec3(along);
+            sp.geometricNormal = sp.shadingNormal = -ray.direction;
+        }
         sp.surface = s.surface();
+        sp.error = tolerance::kPointRounding * maxAbs(sp.position);
         break;
     }
     case PrimitiveKind::Triangle: {
@@ -832,21 +860,27 @@ SurfacePoint SceneGeometry::surfacePoint(const Ray& ray, const Hit& hit,
         const fb::Triangle& t = gv.triangles[id.index];
         glm::vec3 p0 = toGlm(gv.vertices[t.v0()]), p1 = toGlm(gv.vertices[t.v1()]),
                   p2 = toGlm(gv.vertices[t.v2()]);
-        // The barycentric point is more accurate than origin + t·direction.
+        // The barycentric point is more accurate than origin + t·direction: three float
+        // roundings of terms no larger than the corners. The watertight test meets the same
+        // triangle again to within a few ulps of its extent, which the bound covers too.
         float b0 = 1.0f - hit.b1 - hit.b2;
         sp.position = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+        sp.error = tolerance::kPointRounding *
+                   (std::fabs(b0) * maxAbs(p0) + std::fabs(hit.b1) * maxAbs(p1) +
+                    std::fabs(hit.b2) * maxAbs(p2) + maxAbs(p1 - p0) + maxAbs(p2 - p0));
         sp.geometricNormal = unitOr(glm::cross(p1 - p0, p2 - p0));
         sp.shadingNormal = sp.geometricNormal;
-        if (t.surface_flags() & 0x80000000u) {
+        if (fb::triangleSmooth(t.surface_flags())) {
             glm::vec3 n = b0 * toGlm(gv.normals[t.v0()]) + hit.b1 * toGlm(gv.normals[t.v1()]) +
                           hit.b2 * toGlm(gv.normals[t.v2()]);
             float len = glm::length(n);
             if (len > 0.0f && std::isfinite(len)) sp.shadingNormal = n / len;
         }
-        sp.surface = t.surface_flags() & 0x7FFFFFFFu;
+        sp.surface = fb::triangleSurface(t.surface_flags());
         break;
     }
     case PrimitiveKind::None:
+        sp.position = glm::vec3(along);
         break;
     }
     return sp;

@@ -5,6 +5,7 @@
 // conservative in rounding (Ize 2013), with a fixed stack.
 #pragma once
 
+#include "math/tolerances.h"
 #include "schema/scene_generated.h"
 
 #include <cfloat>
@@ -43,22 +44,15 @@ struct SurfacePoint {
     glm::vec3 geometricNormal{0.0f}; // unit, as the primitive defines it (not yet facing the ray)
     glm::vec3 shadingNormal{0.0f};   // unit; Phong-interpolated for smooth triangles
     uint32_t surface = 0;
+    // A bound on how far `position` lies from the true point of the surface, in each
+    // coordinate (surfacePoint says how each primitive works it out).
+    float error = 0.0f;
 };
 
-// Rounding in a hit point is a few units in the last place of the largest magnitudes that went
-// into it: the ray origin, the distance travelled and the point itself. A secondary ray starts
-// this far off the surface, on the side it leaves towards, so it cannot hit the surface it
-// left; the distance follows the scene's own scale instead of being one fixed epsilon.
-inline float offsetDistance(const glm::vec3& origin, float t, const glm::vec3& point) {
-    auto maxAbs = [](const glm::vec3& v) {
-        float a = v.x < 0 ? -v.x : v.x, b = v.y < 0 ? -v.y : v.y, c = v.z < 0 ? -v.z : v.z;
-        return a > b ? (a > c ? a : c) : (b > c ? b : c);
-    };
-    float m = maxAbs(origin);
-    float p = maxAbs(point);
-    if (t > m) m = t;
-    if (p > m) m = p;
-    return m * (64.0f * FLT_EPSILON) + FLT_MIN;
+// How far a secondary ray starts off the surface it leaves: a multiple of the bound on its hit
+// point's rounding (tolerance::kSpawnFactor), on the side it leaves towards.
+inline float spawnOffset(const SurfacePoint& sp) {
+    return tolerance::kSpawnFactor * sp.error + FLT_MIN;
 }
 
 // Where every actor has moved its things at one time (lib/math/keyframes.h): world(t) =

@@ -1,4 +1,5 @@
 #include "render/renderer.h"
+#include "math/tolerances.h"
 
 #include "render/camera.h"
 #include "render/sampling.h"
@@ -72,7 +73,8 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
             look = glm::dvec3(a->toWorld(glm::vec3(look0)));
         glm::dvec3 dir = look - eye;
         if (glm::length(dir) <= 0 ||
-            glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) < 1e-9)
+            glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) <
+                tolerance::kParallelSine)
             return camera;
         return Camera(eye, look, up, cam.fov_x(), cam.fov_y(), job.width(), job.height());
     };

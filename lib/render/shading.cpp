@@ -13,7 +13,7 @@ namespace rs::render {
 
 namespace {
 
-constexpr float kEpsilon = 1e-6f;             // RayStorm's engine-wide epsilon
+using tolerance::kZero;
 constexpr int kMaxDepth = 6;                  // no secondary rays from a hit at this depth
 constexpr float kContributionCutoff = 0.002f; // rays that add less than this are not traced
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
@@ -251,9 +251,9 @@ Material Shader::materialAt(uint32_t surface, const glm::vec3& point, glm::vec3&
 }
 
 Color Shader::fogHit(const Ray& ray, float distance, const Color& c) const {
-    if (!(world_.fogLength > kEpsilon)) return c;
+    if (!(world_.fogLength > kZero)) return c;
     float inFog = lengthInFog(ray, distance, world_.fogHeight);
-    if (!(inFog > kEpsilon)) return c;
+    if (!(inFog > kZero)) return c;
     float exponent = std::log(0.5f) * inFog / world_.fogLength;
     float f = exponent < -10.0f ? 0.0f : std::exp(exponent);
     return f * c + (1.0f - f) * world_.fogColor;
@@ -301,10 +301,10 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
         SurfacePoint sp = geometry_.surfacePoint(ray, hit, pose);
         glm::vec3 normal = sp.shadingNormal; // only textures that bend it look at it here
         const Color filter = materialAt(sp.surface, sp.position, normal, pose).transpar;
-        if (!anyAbove(filter, kEpsilon)) return Color(0.0f);
+        if (!anyAbove(filter, kZero)) return Color(0.0f);
         light *= filter;
-        if (!anyAbove(light, kEpsilon)) return Color(0.0f);
-        tMin = hit.t + offsetDistance(ray.origin, hit.t, sp.position);
+        if (!anyAbove(light, kZero)) return Color(0.0f);
+        tMin = hit.t + spawnOffset(sp); // past this crossing, not past the next
     }
 }
 
@@ -417,7 +417,7 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
                                    subset);
             reach = &subset;
             // Nothing in reach and no fall-off: every sample brings the whole colour.
-            if (subset.empty() && !(light.falloff > kEpsilon) && nowhereNear) {
+            if (subset.empty() && !(light.falloff > kZero) && nowhereNear) {
                 counts.shadowSkipped += samples;
                 Color sum(0.0f);
                 for (uint32_t k = 0; k < samples; ++k) sum += colour;
@@ -457,7 +457,7 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
         sm.dist = glm::length(sm.fromLight);
         if (!(sm.dist > 0.0f)) return sm;
         sm.light = colour;
-        if (light.falloff > kEpsilon) {
+        if (light.falloff > kZero) {
             float f = 1.0f - sm.dist / light.falloff;
             if (f <= 0.0f) return sm;
             sm.light *= f;
@@ -477,7 +477,7 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
                            reach);
     };
     if (area && ls.adaptive && samples > 4)
-        return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kEpsilon),
+        return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kZero),
                             colour, counts);
     Color sum(0.0f);
     for (uint32_t k = 0; k < samples; ++k) {
@@ -503,11 +503,12 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
     glm::vec3 r = d + 2.0f * k * n;
     // A Phong normal can mirror the ray below the geometric surface; lift it just above.
     float rg = glm::dot(r, g);
-    if (rg < kEpsilon) {
-        k += (kEpsilon - rg) / (2.0f * std::max(glm::dot(n, g), kEpsilon));
+    if (rg < tolerance::kReflectionLift) {
+        k += (tolerance::kReflectionLift - rg) /
+             (2.0f * std::max(glm::dot(n, g), tolerance::kReflectionLift));
         r = glm::normalize(d + 2.0f * k * n);
     }
-    const float offset = offsetDistance(ray.origin, hit.t, h);
+    const float offset = spawnOffset(sp);
 
     for (uint32_t lightIndex = 0; lightIndex < lights_.size(); ++lightIndex) {
         const Light light = lightAt(lights_[lightIndex], path.pose);
@@ -535,37 +536,37 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         // A light behind the surface adds nothing unless the surface is translucent: it needs
         // no shadow rays.
         float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
-        if (!(cosine > 0.0f) && !(s.transluc > kEpsilon)) continue;
+        if (!(cosine > 0.0f) && !(s.transluc > kZero)) continue;
         bool shadowed = light.shadow && !quick_ && !s.bright;
         lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path,
                            counts);
-        if (!anyAbove(lc, kEpsilon)) continue;
+        if (!anyAbove(lc, kZero)) continue;
 
         if (cosine > 0.0f) {
             c += cosine * lc * s.diffuse;
-            if (s.refexp > kEpsilon) {
+            if (s.refexp > kZero) {
                 float sc = -glm::dot(r, ld);
-                if (sc > kEpsilon) c += std::pow(sc, s.refexp) * lc * s.specular;
+                if (sc > kZero) c += std::pow(sc, s.refexp) * lc * s.specular;
             }
-        } else if (s.transluc > kEpsilon) {
+        } else if (s.transluc > kZero) {
             // Light from behind shows through. The original multiplied the whole colour
             // gathered so far by TRANSLUC; we scale this light's share (docs/compatibility.md).
             Color through = -cosine * lc * s.difftrans;
-            if (s.transexp > kEpsilon) {
+            if (s.transexp > kZero) {
                 float sc = glm::dot(r, ld);
-                if (sc > kEpsilon) through += std::pow(sc, s.transexp) * lc * s.spectrans;
+                if (sc > kZero) through += std::pow(sc, s.transexp) * lc * s.spectrans;
             }
             c += s.transluc * through;
         }
     }
 
     if (quick_) {
-        if (anyAbove(s.reflect, kEpsilon)) c += s.reflect * fogMiss(Ray{h, r}, environment(r));
+        if (anyAbove(s.reflect, kZero)) c += s.reflect * fogMiss(Ray{h, r}, environment(r));
         return c;
     }
     if (path.depth >= kMaxDepth) return c;
 
-    if (anyAbove(s.transpar, kEpsilon)) {
+    if (anyAbove(s.transpar, kZero)) {
         Color next = s.transpar * path.contribution;
         if (anyAbove(next, kContributionCutoff)) {
             // Whether the ray is inside follows the path (it flips at every refraction), so
@@ -582,7 +583,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
                 Color ct = trace(refracted,
                                  Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
                                  PrimitiveId{}, RayKind::Refracted, counts, &lambda);
-                if (lambda < kInfinity && s.foglen > kEpsilon) {
+                if (lambda < kInfinity && s.foglen > kZero) {
                     float f = std::pow(0.5f, lambda / s.foglen);
                     ct = f * ct + (1.0f - f) * s.transpar;
                 } else {
@@ -593,7 +594,7 @@ Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts&
         }
     }
 
-    if (anyAbove(s.reflect, kEpsilon)) {
+    if (anyAbove(s.reflect, kZero)) {
         Color next = s.reflect * path.contribution;
         if (anyAbove(next, kContributionCutoff)) {
             ++counts.reflected;

@@ -1,4 +1,5 @@
 #include "scene/builder.h"
+#include "math/tolerances.h"
 
 #include "base/error_codes.h"
 #include "image/image.h"
@@ -391,7 +392,7 @@ struct CommandTable {
         double len = glm::length(dir);
         glm::dvec3 up(cam.viewup);
         if (len <= 0 || glm::length(up) <= 0 ||
-            glm::length(glm::cross(dir / len, glm::normalize(up))) < 1e-6) {
+            glm::length(glm::cross(dir / len, glm::normalize(up))) < tolerance::kParallelSine) {
             fail("view direction and up vector are parallel (or one is zero)", err::kViewUp, at);
         }
     }
@@ -793,11 +794,7 @@ struct CommandTable {
                     fail(std::string(name) + " must not be zero", err::kVector, c.item(name));
                 n[k] = glm::normalize(n[k]);
             }
-            glm::dvec3 e1 = glm::dvec3(p[1]) - glm::dvec3(p[0]);
-            glm::dvec3 e2 = glm::dvec3(p[2]) - glm::dvec3(p[0]);
-            double area2 = glm::length(glm::cross(e1, e2));
-            double scale = std::max({glm::length(e1), glm::length(e2), 1e-30});
-            if (!(area2 > 1e-12 * scale * scale)) {
+            if (tolerance::degenerateTriangle(p[0], p[1], p[2])) {
                 // The original accepted these silently and never hit them (its error 4 never
                 // fired); we drop them and say so.
                 c.warn("degenerate triangle (its points are repeated or on one line); dropped",

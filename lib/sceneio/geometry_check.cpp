@@ -1,4 +1,5 @@
 #include "octree/octree.h"
+#include "schema/encoding.h"
 #include "sceneio/geometry_io.h"
 
 #include <algorithm>
@@ -109,16 +110,16 @@ void checkGroup(Checker& check, const fb::Group& g, size_t surfaces, const std::
         uint32_t topVertex = 0, topSurface = 0, smooth = 0;
         for (size_t i = 0; i < triangles; ++i) {
             topVertex = std::max({topVertex, t[i].v0(), t[i].v1(), t[i].v2()});
-            topSurface = std::max(topSurface, t[i].surface_flags() & 0x7FFFFFFFu);
-            smooth |= t[i].surface_flags() & 0x80000000u;
+            topSurface = std::max(topSurface, fb::triangleSurface(t[i].surface_flags()));
+            smooth |= fb::triangleSmooth(t[i].surface_flags());
         }
         bool smoothOk = !smooth || normals == vertices;
         if (topVertex >= vertices || topSurface >= surfaces || !smoothOk) {
             for (size_t i = 0; i < triangles; ++i) {
                 std::string at = where + " triangle " + std::to_string(i);
                 bool inRange = t[i].v0() < vertices && t[i].v1() < vertices && t[i].v2() < vertices;
-                bool surfaceOk = (t[i].surface_flags() & 0x7FFFFFFFu) < surfaces;
-                bool normalsOk = !(t[i].surface_flags() & 0x80000000u) || normals == vertices;
+                bool surfaceOk = fb::triangleSurface(t[i].surface_flags()) < surfaces;
+                bool normalsOk = !fb::triangleSmooth(t[i].surface_flags()) || normals == vertices;
                 if (!check(inRange, at + " has a vertex index out of range") ||
                     !check(surfaceOk, at + " names a surface out of range") ||
                     !check(normalsOk, at + " is smooth but the group has no normals"))

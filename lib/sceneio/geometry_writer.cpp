@@ -1,4 +1,5 @@
 #include "sceneio/geometry_io.h"
+#include "schema/encoding.h"
 
 #include <algorithm>
 
@@ -27,7 +28,7 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
     triangles.reserve(g.triangles.size());
     for (const scene::Triangle& t : g.triangles)
         triangles.emplace_back(t.v[0], t.v[1], t.v[2],
-                               t.surface | (t.smooth ? 0x80000000u : 0u));
+                               fb::triangleFlags(t.surface, t.smooth));
 
     std::vector<fb::OctreeCell> cells;
     cells.reserve(tree.cells.size());

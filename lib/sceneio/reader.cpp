@@ -1,4 +1,5 @@
 #include "sceneio/geometry_io.h"
+#include "math/tolerances.h"
 #include "sceneio/scene_file.h"
 
 #include <cerrno>
@@ -254,7 +255,8 @@ Expected<void> validate(const fb::SceneFile& file) {
                 glm::dvec3 up = toGlm(*c.viewup());
                 bool frame =
                     glm::length(dir) > 0 && glm::length(up) > 0 &&
-                    glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) >= 1e-6;
+                    glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) >=
+                        tolerance::kParallelSine;
                 check(frame,
                       where + " has a camera whose view direction is parallel to its up vector");
             }

@@ -1,5 +1,7 @@
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
+#include "import/mesh_builder.h"
+#include "math/tolerances.h"
 #include "scene/builder.h"
 
 #include <cmath>
@@ -262,6 +264,26 @@ TEST(Builder, DegenerateTrianglesAreDroppedWithWarning4) {
     EXPECT_EQ(c.diagnostics[0].severity, Severity::Warning);
     EXPECT_EQ(c.diagnostics[0].code, err::kTriangle);
     EXPECT_EQ(c.diagnostics[1].where.line, 3u);
+}
+
+// One rule for TRIANGLE and for every importer (tolerance::degenerateTriangle): a triangle is
+// degenerate when the sine of its angle is below float resolution, whatever its size.
+TEST(Builder, OneDegeneracyRuleAtEveryScale) {
+    for (double scale : {1e-3, 1.0, 1e4}) {
+        auto corner = [&](double x, double y) { return glm::dvec3(x * scale, y * scale, 0.0); };
+        // Sines of 1e-6 and 1e-8 between the edges from the first corner.
+        EXPECT_FALSE(tolerance::degenerateTriangle(corner(0, 0), corner(1, 0), corner(1, 1e-6)));
+        EXPECT_TRUE(tolerance::degenerateTriangle(corner(0, 0), corner(1, 0), corner(1, 1e-8)));
+        EXPECT_TRUE(tolerance::degenerateTriangle(corner(0, 0), corner(1, 0), corner(0, 0)));
+        EXPECT_EQ(import::isDegenerate(corner(0, 0), corner(1, 0), corner(1, 1e-8)),
+                  tolerance::degenerateTriangle(corner(0, 0), corner(1, 0), corner(1, 1e-8)));
+    }
+    EXPECT_TRUE(tolerance::degenerateTriangle({0, 0, 0}, {1, 0, 0}, {NAN, 0, 0}));
+    // TRIANGLE drops the thin one and keeps the other.
+    Compiled c = compile("NEWSURFACE s\nTRIANGLE s <0,0,0> <1000,0,0> <1000,0.00001,0>\n"
+                         "TRIANGLE s <0,0,0> <1000,0,0> <1000,0.01,0>\nSTARTRENDER\n");
+    ASSERT_TRUE(c.program) << c.messages;
+    EXPECT_EQ(c.program->scenes[0].group.triangles.size(), 1u);
 }
 
 TEST(Builder, GetErrorStrAndQuit) {
