@@ -1,5 +1,11 @@
 add_library(rs_rexx STATIC
   builtins.cpp
+  builtins_conversion.cpp
+  builtins_environment.cpp
+  builtins_math.cpp
+  builtins_number.cpp
+  builtins_string.cpp
+  builtins_word.cpp
   errors.cpp
   interpreter.cpp
   lexer.cpp
