@@ -6,7 +6,9 @@ add_library(rs_rexx STATIC
   builtins_number.cpp
   builtins_string.cpp
   builtins_word.cpp
+  control.cpp
   errors.cpp
+  instructions.cpp
   interpreter.cpp
   lexer.cpp
   number.cpp

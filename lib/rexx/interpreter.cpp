@@ -37,23 +37,6 @@ std::string showValue(const std::string& s) {
 
 } // namespace
 
-struct LoopFrame {
-    size_t open = 0; // the DO or SELECT instruction
-    bool select = false;
-    bool matched = false; // SELECT: a WHEN was true, or OTHERWISE was reached
-    bool loop = false;
-    std::optional<Number> to;
-    Number by = fromInteger(1);
-    // TO and BY as plain integers, for the integer fast path of the loop.
-    std::optional<int64_t> toInteger;
-    std::optional<int64_t> byInteger = 1;
-    std::optional<int64_t> remaining; // FOR, or the count of DO expr
-};
-
-struct ControlStack {
-    std::vector<LoopFrame> frames;
-};
-
 std::string upperCase(std::string s) {
     for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     return s;
@@ -108,25 +91,23 @@ void Interpreter::countClause(const SourceLocation& where) {
                                    where}};
 }
 
-Interpreter::Completion Interpreter::execute(const Program& program, size_t pc, Activation& act,
-                                             bool interpreted) {
+Completion Interpreter::execute(const Program& program, size_t pc, Activation& act,
+                                bool interpreted) {
     struct Restore {
         Interpreter& in;
         Activation* saved;
         ~Restore() { in.current_ = saved; }
     } restore{*this, current_};
     current_ = &act;
-    ControlStack stack;
-    Completion done;
-    bool finished = false;
-    while (!finished && pc < program.code.size()) {
-        size_t clause = pc;
+    Execution ex(program, act, interpreted, pc);
+    while (!ex.finished && ex.pc < program.code.size()) {
+        size_t clause = ex.pc;
         try {
-            executeClause(program, pc, act, interpreted, stack, done, finished);
+            executeClause(ex);
         } catch (SignalTo& s) {
             if (interpreted) throw;
-            stack.frames.clear();
-            pc = s.index + 1;
+            ex.frames.clear();
+            ex.pc = s.index + 1;
         } catch (RexxError& e) {
             if (e.trapChecked) throw;
             e.trapChecked = true;
@@ -142,461 +123,145 @@ Interpreter::Completion Interpreter::execute(const Program& program, size_t pc, 
             act.pool->setSimple("SIGL", std::to_string(e.where.line));
             act.condition = {"SYNTAX", e.message(), "SIGNAL", "OFF", true};
             if (interpreted) throw SignalTo{label->second};
-            stack.frames.clear();
-            pc = label->second + 1;
+            ex.frames.clear();
+            ex.pc = label->second + 1;
         }
     }
-    return done;
+    return std::move(ex.done);
 }
 
-void Interpreter::executeClause(const Program& program, size_t& pc, Activation& act,
-                                bool interpreted, ControlStack& stack, Completion& done,
-                                bool& finished) {
-    const Instruction& ins = program.code[pc];
+// One clause: the instructions of one line or two run here, the others in their executor.
+void Interpreter::executeClause(Execution& ex) {
+    const Instruction& ins = ex.program.code[ex.pc];
+    Activation& act = ex.act;
     countClause(ins.where);
+    // PROCEDURE is allowed only as the first clause after a routine's label.
     bool procedureAllowed = act.procedureAllowed;
     if (ins.op != Op::Label) act.procedureAllowed = false;
-
-    // Tests the conditions at the top of a loop (TO, FOR, WHILE); false ends it.
-    auto continues = [&](LoopFrame& f) {
-        const Instruction& d = program.code[f.open];
-        if (d.target && f.to) {
-            std::string text = fetch(*d.target);
-            std::optional<int64_t> small =
-                f.toInteger ? smallInteger(text, act.numeric.digits) : std::nullopt;
-            int c;
-            if (small && act.numeric.fuzz == 0)
-                c = *small < *f.toInteger ? -1 : (*small > *f.toInteger ? 1 : 0);
-            else
-                c = compareNumbers(number(text, d.target->where, "DO control variable"), *f.to,
-                                   act.numeric);
-            if (f.by.negative ? c < 0 : c > 0) return false;
-        }
-        if (f.remaining) {
-            if (*f.remaining <= 0) return false;
-            --*f.remaining;
-        }
-        if (d.doWhile && !truth(evaluate(*d.doWhile), d.doWhile->where)) return false;
-        return true;
-    };
-    // The END of a loop: UNTIL, step, and back to the top or out.
-    auto step = [&](size_t frameIndex) {
-        LoopFrame& f = stack.frames[frameIndex];
-        const Instruction& d = program.code[f.open];
-        size_t end = d.jump;
-        if (d.doUntil && truth(evaluate(*d.doUntil), d.doUntil->where)) {
-            stack.frames.resize(frameIndex);
-            pc = end + 1;
-            return;
-        }
-        if (d.target) {
-            std::string text = fetch(*d.target);
-            std::optional<int64_t> small =
-                f.byInteger ? smallInteger(text, act.numeric.digits) : std::nullopt;
-            int64_t next = 0;
-            if (small && !__builtin_add_overflow(*small, *f.byInteger, &next) &&
-                fitsDigits(next, act.numeric.digits)) {
-                assign(*d.target, std::to_string(next));
-            } else {
-                Number v = number(text, d.target->where, "DO control variable");
-                assign(*d.target, formatted(arithmetic(ArithOp::Add, v, f.by, act.numeric.digits)));
-            }
-        }
-        if (continues(stack.frames[frameIndex])) {
-            pc = f.open + 1;
-        } else {
-            stack.frames.resize(frameIndex);
-            pc = end + 1;
-        }
-    };
-    auto loopControl = [&](bool leave, const std::string& name, const SourceLocation& where) {
-        for (size_t i = stack.frames.size(); i-- > 0;) {
-            const LoopFrame& f = stack.frames[i];
-            if (!f.loop) continue;
-            const Instruction& d = program.code[f.open];
-            if (!name.empty() && d.name != name) continue;
-            if (leave) {
-                pc = d.jump + 1;
-                stack.frames.resize(i);
-            } else {
-                stack.frames.resize(i + 1);
-                step(i);
-            }
-            return;
-        }
-        fail(28,
-             name.empty()
-                 ? std::string(leave ? "LEAVE" : "ITERATE") + " outside a repetitive DO loop"
-                 : "no active DO loop with control variable " + name,
-             where);
-    };
-    auto selectFrame = [&]() -> LoopFrame& {
-        if (stack.frames.empty() || !stack.frames.back().select)
-            fail(9,
-                 std::string(ins.op == Op::When ? "WHEN" : "OTHERWISE") +
-                     " outside an active SELECT",
-                 ins.where);
-        return stack.frames.back();
-    };
 
     switch (ins.op) {
     case Op::Nop:
     case Op::Label:
-        ++pc;
         break;
     case Op::Assign:
         assign(*ins.target, evaluate(*ins.expr));
-        ++pc;
         break;
     case Op::Say:
         diags_.note(ins.where, ins.expr ? evaluate(*ins.expr) : std::string());
-        ++pc;
         break;
     case Op::Command: {
         std::string text = evaluate(*ins.expr);
         command(act.address, text, ins.where);
-        ++pc;
         break;
     }
     case Op::AddressCommand: {
         std::string text = evaluate(*ins.expr);
         command(ins.name, text, ins.where);
-        ++pc;
         break;
     }
     case Op::Address:
-        act.previousAddress = act.address;
-        act.address = ins.name;
-        ++pc;
-        break;
-    case Op::AddressValue: {
-        std::string env = evaluate(*ins.expr);
-        act.previousAddress = act.address;
-        act.address = env;
-        ++pc;
-        break;
-    }
+    case Op::AddressValue:
     case Op::AddressSwap:
-        std::swap(act.address, act.previousAddress);
-        ++pc;
+        addressInstruction(ins, act);
         break;
     case Op::If:
-        pc = truth(evaluate(*ins.expr), ins.expr->where) ? pc + 1 : ins.jump;
-        break;
+        ex.pc = truth(evaluate(*ins.expr), ins.expr->where) ? ex.pc + 1 : ins.jump;
+        return;
     case Op::Else:
-        pc = ins.jump;
+        ex.pc = ins.jump;
+        return;
+    case Op::Do:
+        return doInstruction(ex, ins);
+    case Op::End:
+        return endInstruction(ex, ins);
+    case Op::Select:
+        ex.frames.emplace_back();
+        ex.frames.back().open = ex.pc;
+        ex.frames.back().select = true;
         break;
-    case Op::Do: {
-        LoopFrame f;
-        f.open = pc;
-        if (!ins.repetitive) {
-            stack.frames.push_back(f);
-            ++pc;
-            break;
-        }
-        f.loop = true;
-        if (ins.target) {
-            Number init = number(evaluate(*ins.expr), ins.expr->where, "DO initial value");
-            for (char c : ins.order) {
-                if (c == 'T') {
-                    std::string v = evaluate(*ins.doTo);
-                    f.to = number(v, ins.doTo->where, "TO value");
-                    f.toInteger = smallInteger(v, act.numeric.digits);
-                }
-                if (c == 'B') {
-                    std::string v = evaluate(*ins.doBy);
-                    f.by = number(v, ins.doBy->where, "BY value");
-                    f.byInteger = smallInteger(v, act.numeric.digits);
-                }
-                if (c == 'F') {
-                    std::string v = evaluate(*ins.doFor);
-                    auto n =
-                        wholeNumber(number(v, ins.doFor->where, "FOR value"), act.numeric.digits);
-                    if (!n || *n < 0)
-                        fail(26, "FOR needs a whole number 0 or more, found " + showValue(v),
-                             ins.doFor->where);
-                    f.remaining = *n;
-                }
-            }
-            assign(*ins.target,
-                   formatted(arithmetic(ArithOp::Add, init, fromInteger(0), act.numeric.digits)));
-        } else if (ins.expr) {
-            std::string v = evaluate(*ins.expr);
-            std::optional<Number> n = parseNumber(v);
-            std::optional<int64_t> count = n ? wholeNumber(*n, act.numeric.digits) : std::nullopt;
-            if (!count)
-                fail(26, "DO needs a whole number of repetitions, found " + showValue(v),
-                     ins.expr->where);
-            if (*count < 0)
-                fail(33, "DO needs 0 or more repetitions, found " + showValue(v), ins.expr->where);
-            f.remaining = *count;
-        }
-        stack.frames.push_back(f);
-        if (continues(stack.frames.back())) {
-            ++pc;
-        } else {
-            stack.frames.pop_back();
-            pc = ins.jump + 1;
-        }
-        break;
-    }
-    case Op::End: {
-        if (stack.frames.empty() || stack.frames.back().open != ins.jump)
-            fail(10, "END of a DO or SELECT that is not active (was it entered by SIGNAL?)",
-                 ins.where);
-        LoopFrame& f = stack.frames.back();
-        if (f.select && !f.matched)
-            fail(7, "no WHEN was true and the SELECT has no OTHERWISE", program.code[f.open].where);
-        if (f.loop) {
-            step(stack.frames.size() - 1);
-        } else {
-            stack.frames.pop_back();
-            ++pc;
-        }
-        break;
-    }
-    case Op::Select: {
-        LoopFrame f;
-        f.open = pc;
-        f.select = true;
-        stack.frames.push_back(f);
-        ++pc;
-        break;
-    }
-    case Op::When: {
-        LoopFrame& f = selectFrame();
-        if (f.matched) {
-            pc = program.code[f.open].jump;
-        } else if (truth(evaluate(*ins.expr), ins.expr->where)) {
-            f.matched = true;
-            ++pc;
-        } else {
-            pc = ins.jump;
-        }
-        break;
-    }
-    case Op::Otherwise: {
-        LoopFrame& f = selectFrame();
-        if (f.matched) {
-            pc = program.code[f.open].jump;
-        } else {
-            f.matched = true;
-            ++pc;
-        }
-        break;
-    }
+    case Op::When:
+        return whenInstruction(ex, ins);
+    case Op::Otherwise:
+        return otherwiseInstruction(ex, ins);
     case Op::Leave:
     case Op::Iterate:
-        loopControl(ins.op == Op::Leave, ins.name, ins.where);
-        break;
+        return leaveOrIterate(ex, ins);
     case Op::Exit:
         if (ins.expr) evaluate(*ins.expr);
         throw ExitProgram{};
-    case Op::Return: {
-        std::optional<std::string> value;
-        if (ins.expr) value = evaluate(*ins.expr);
-        if (!act.internal) throw ExitProgram{};
-        done.returned = true;
-        done.value = std::move(value);
-        finished = true;
+    case Op::Return:
+        return returnInstruction(ex, ins);
+    case Op::Call:
+        callInstruction(ins, act);
         break;
-    }
-    case Op::Call: {
-        Args args;
-        for (const auto& a : ins.args) {
-            if (a)
-                args.emplace_back(evaluate(*a));
-            else
-                args.emplace_back(std::nullopt);
-        }
-        std::optional<std::string> r =
-            invoke(ins.name, ins.target->quotedName, std::move(args), ins.where, false);
-        if (r)
-            act.pool->setSimple("RESULT", *r);
-        else
-            act.pool->dropSimple("RESULT");
-        ++pc;
-        break;
-    }
     case Op::CallOn:
-    case Op::SignalOn: {
-        Trap& t = act.traps[static_cast<size_t>(conditionNamed(ins.name))];
-        t.enabled = true;
-        t.viaCall = ins.op == Op::CallOn;
-        t.delayed = false;
-        t.label = ins.name2;
-        ++pc;
-        break;
-    }
+    case Op::SignalOn:
     case Op::CallOff:
     case Op::SignalOff:
-        act.traps[static_cast<size_t>(conditionNamed(ins.name))].enabled = false;
-        ++pc;
+        trapInstruction(ins, act);
         break;
     case Op::Signal:
         jumpTo(ins.name, ins.where);
     case Op::SignalValue:
         jumpTo(evaluate(*ins.expr), ins.where);
     case Op::Procedure:
-        if (!procedureAllowed || interpreted)
+        if (!procedureAllowed || ex.interpreted)
             fail(17, "PROCEDURE must be the first instruction of a called routine", ins.where);
-        procedure(ins, act);
-        ++pc;
+        procedureInstruction(ins, act);
         break;
     case Op::Parse:
         parseInstruction(ins);
-        ++pc;
         break;
     case Op::Drop:
-        for (const NameRef& n : ins.names) {
-            if (!n.indirect) {
-                drop(*n.ref);
-                continue;
-            }
-            std::string list = fetch(*n.ref);
-            size_t i = 0;
-            while (i < list.size()) {
-                while (i < list.size() && isWhite(list[i])) ++i;
-                size_t j = i;
-                while (j < list.size() && !isWhite(list[j])) ++j;
-                if (j > i) {
-                    std::string word = upperCase(list.substr(i, j - i));
-                    if (!isSymbolChar(word[0]) || (word[0] >= '0' && word[0] <= '9') ||
-                        word[0] == '.')
-                        fail(20, showValue(word) + " in the DROP list is not a variable name",
-                             n.ref->where);
-                    drop(*symbolExpr(word, false, n.ref->where));
-                }
-                i = j;
-            }
-        }
-        ++pc;
+        dropInstruction(ins);
         break;
     case Op::Upper:
-        for (const NameRef& n : ins.names) {
-            bool exists = false;
-            std::string name =
-                n.ref->kind == ExprKind::Compound ? n.ref->text + tailOf(*n.ref) : n.ref->text;
-            std::string v = variableValue(name, &exists);
-            if (exists) assign(*n.ref, upperCase(v));
-        }
-        ++pc;
+        upperInstruction(ins);
         break;
-    case Op::Options: {
-        std::string words = ins.expr ? upperCase(evaluate(*ins.expr)) : std::string();
-        std::vector<std::string> list;
-        size_t i = 0;
-        while (i < words.size()) {
-            while (i < words.size() && isWhite(words[i])) ++i;
-            size_t j = i;
-            while (j < words.size() && !isWhite(words[j])) ++j;
-            if (j > i) list.push_back(words.substr(i, j - i));
-            i = j;
-        }
-        if (list.empty()) {
-            // ARexx: OPTIONS alone goes back to the defaults.
-            results_ = false;
-            failAt_ = 0;
-        }
-        for (size_t k = 0; k < list.size(); ++k) {
-            if (list[k] == "RESULTS") results_ = true;
-            if (list[k] == "FAILAT" && k + 1 < list.size()) {
-                auto n = parseNumber(list[k + 1]);
-                auto v = n ? wholeNumber(*n, act.numeric.digits) : std::nullopt;
-                if (!v)
-                    fail(26, "OPTIONS FAILAT needs a whole number, found " + showValue(list[k + 1]),
-                         ins.where);
-                failAt_ = *v;
-                ++k;
-            }
-            // Any other option is one this implementation does not know, which REXX ignores.
-        }
-        ++pc;
+    case Op::Options:
+        optionsInstruction(ins, act);
         break;
-    }
-    case Op::Numeric: {
-        auto wholeArg = [&](const char* what, int fallback) -> int {
-            if (!ins.expr) return fallback;
-            std::string v = evaluate(*ins.expr);
-            auto n = parseNumber(v);
-            auto w = n ? wholeNumber(*n, act.numeric.digits) : std::nullopt;
-            if (!w)
-                fail(26,
-                     std::string("NUMERIC ") + what + " needs a whole number, found " +
-                         showValue(v),
-                     ins.expr->where);
-            if (*w < 0 || *w > kMaxDigits)
-                fail(33,
-                     std::string("NUMERIC ") + what + " " + v + " is outside 0.." +
-                         std::to_string(kMaxDigits),
-                     ins.expr->where);
-            return static_cast<int>(*w);
-        };
-        if (ins.name == "DIGITS") {
-            int d = wholeArg("DIGITS", 9);
-            if (d < 1) fail(33, "NUMERIC DIGITS must be at least 1", ins.where);
-            if (d <= act.numeric.fuzz)
-                fail(33,
-                     "NUMERIC DIGITS " + std::to_string(d) + " must be larger than FUZZ " +
-                         std::to_string(act.numeric.fuzz),
-                     ins.where);
-            act.numeric.digits = d;
-        } else if (ins.name == "FUZZ") {
-            int f = wholeArg("FUZZ", 0);
-            if (f >= act.numeric.digits)
-                fail(33,
-                     "NUMERIC FUZZ " + std::to_string(f) + " must be smaller than DIGITS " +
-                         std::to_string(act.numeric.digits),
-                     ins.where);
-            act.numeric.fuzz = f;
-        } else {
-            std::string form = ins.expr ? evaluate(*ins.expr) : ins.name2;
-            if (form == "SCIENTIFIC")
-                act.numeric.engineering = false;
-            else if (form == "ENGINEERING")
-                act.numeric.engineering = true;
-            else
-                fail(33, "NUMERIC FORM must be SCIENTIFIC or ENGINEERING, found " + showValue(form),
-                     ins.where);
-        }
-        ++pc;
+    case Op::Numeric:
+        numericInstruction(ins, act);
         break;
-    }
-    case Op::Trace: {
-        std::string setting = ins.expr ? evaluate(*ins.expr) : "N";
-        std::string s = upperCase(setting);
-        size_t i = 0;
-        while (i < s.size() && (s[i] == '?' || s[i] == '!')) ++i;
-        bool ok = true;
-        if (i < s.size()) {
-            if (parseNumber(s)) {
-                ok = wholeNumber(*parseNumber(s), act.numeric.digits).has_value();
-            } else {
-                ok = std::string_view("ACEFILNOR").find(s[i]) != std::string_view::npos;
-            }
-        }
-        if (!ok) fail(24, showValue(setting) + " is not a TRACE setting", ins.where);
-        if (!parseNumber(s)) act.trace = s.empty() ? "N" : s;
-        ++pc;
+    case Op::Trace:
+        traceInstruction(ins, act);
         break;
-    }
     case Op::Interpret:
-        interpret(ins, act, done, finished);
-        if (!finished) ++pc;
-        break;
+        return interpretInstruction(ex, ins);
     case Op::Push:
         queue_.push_front(ins.expr ? evaluate(*ins.expr) : std::string());
-        ++pc;
         break;
     case Op::Queue:
         queue_.push_back(ins.expr ? evaluate(*ins.expr) : std::string());
-        ++pc;
         break;
     }
+    ++ex.pc;
 }
 
-void Interpreter::interpret(const Instruction& ins, Activation& act, Completion& done,
-                            bool& finished) {
+void Interpreter::returnInstruction(Execution& ex, const Instruction& ins) {
+    std::optional<std::string> value;
+    if (ins.expr) value = evaluate(*ins.expr);
+    if (!ex.act.internal) throw ExitProgram{};
+    ex.done.returned = true;
+    ex.done.value = std::move(value);
+    ex.finished = true;
+}
+
+// CALL ON / SIGNAL ON condition [NAME label], and their OFF.
+void Interpreter::trapInstruction(const Instruction& ins, Activation& act) {
+    Trap& t = act.traps[static_cast<size_t>(conditionNamed(ins.name))];
+    if (ins.op == Op::CallOff || ins.op == Op::SignalOff) {
+        t.enabled = false;
+        return;
+    }
+    t.enabled = true;
+    t.viaCall = ins.op == Op::CallOn;
+    t.delayed = false;
+    t.label = ins.name2;
+}
+
+void Interpreter::interpretInstruction(Execution& ex, const Instruction& ins) {
     std::string code = evaluate(*ins.expr);
     if (depth_ >= options_.maxCallDepth)
         throw FatalError{RexxError{11,
@@ -621,10 +286,12 @@ void Interpreter::interpret(const Instruction& ins, Activation& act, Completion&
         unsigned& d;
         ~Depth() { --d; }
     } guard{depth_};
-    Completion c = execute(inner, 0, act, true);
+    Completion c = execute(inner, 0, ex.act, true);
     if (c.returned) {
-        done = std::move(c);
-        finished = true;
+        ex.done = std::move(c);
+        ex.finished = true;
+    } else {
+        ++ex.pc;
     }
 }
 
@@ -996,48 +663,6 @@ std::optional<std::string> Interpreter::callRoutine(size_t label, Args args,
     return c.value;
 }
 
-void Interpreter::procedure(const Instruction& ins, Activation& act) {
-    VariablePool& caller = *act.callerPool;
-    act.ownPool = std::make_unique<VariablePool>();
-    VariablePool& pool = *act.ownPool;
-    act.pool = &pool;
-    auto expose = [&](const Expr& ref) {
-        switch (ref.kind) {
-        case ExprKind::Variable:
-            pool.exposeSimple(caller, ref.text);
-            break;
-        case ExprKind::Stem:
-            pool.exposeStem(caller, ref.text);
-            break;
-        case ExprKind::Compound:
-            pool.exposeCompound(caller, ref.text, tailOf(ref));
-            break;
-        default:
-            break;
-        }
-    };
-    for (const NameRef& n : ins.names) {
-        expose(*n.ref);
-        if (!n.indirect) continue;
-        std::string list = fetch(*n.ref);
-        size_t i = 0;
-        while (i < list.size()) {
-            while (i < list.size() && isWhite(list[i])) ++i;
-            size_t j = i;
-            while (j < list.size() && !isWhite(list[j])) ++j;
-            if (j > i) {
-                std::string word = upperCase(list.substr(i, j - i));
-                if ((word[0] >= '0' && word[0] <= '9') || word[0] == '.' ||
-                    !std::all_of(word.begin(), word.end(), isSymbolChar))
-                    fail(20, showValue(word) + " in the EXPOSE list is not a variable name",
-                         n.ref->where);
-                expose(*symbolExpr(word, false, n.ref->where));
-            }
-            i = j;
-        }
-    }
-}
-
 void Interpreter::command(const std::string& env, const std::string& text,
                           const SourceLocation& where) {
     VariablePool& pool = *current_->pool;
@@ -1102,130 +727,6 @@ void Interpreter::jumpTo(const std::string& label, const SourceLocation& where) 
     if (it == program_.labels.end()) fail(16, "label " + label + " not found", where);
     current_->pool->setSimple("SIGL", std::to_string(where.line));
     throw SignalTo{it->second};
-}
-
-void Interpreter::parseInstruction(const Instruction& ins) {
-    Activation& act = *current_;
-    std::vector<std::string> sources;
-    switch (ins.source) {
-    case ParseSource::Arg:
-        for (const auto& a : act.args) sources.push_back(a.value_or(""));
-        break;
-    case ParseSource::Pull:
-        if (queue_.empty())
-            fail(48,
-                 "PULL reads the terminal when the queue is empty, and a scene compiler has no "
-                 "input",
-                 ins.where);
-        sources.push_back(queue_.front());
-        queue_.pop_front();
-        break;
-    case ParseSource::External:
-        fail(48, "PARSE EXTERNAL reads the terminal, and a scene compiler has no input", ins.where);
-    case ParseSource::Source:
-        sources.push_back(
-            std::string("RSC ") +
-            (act.internal ? (act.asFunction ? "FUNCTION " : "SUBROUTINE ") : "COMMAND ") +
-            source_.path());
-        break;
-    case ParseSource::Version:
-        sources.push_back("REXX-rsc_" RS_VERSION_STRING " 5.00 1 Jan 2025");
-        break;
-    case ParseSource::Numeric:
-        sources.push_back(std::to_string(act.numeric.digits) + " " +
-                          std::to_string(act.numeric.fuzz) +
-                          (act.numeric.engineering ? " ENGINEERING" : " SCIENTIFIC"));
-        break;
-    case ParseSource::Var:
-        sources.push_back(fetch(*ins.target));
-        break;
-    case ParseSource::Value:
-        sources.push_back(ins.expr ? evaluate(*ins.expr) : std::string());
-        break;
-    }
-    for (size_t i = 0; i < ins.parse.size(); ++i) {
-        std::string s = i < sources.size() && (i == 0 || ins.source == ParseSource::Arg)
-                            ? sources[i]
-                            : std::string();
-        if (ins.upper) s = upperCase(std::move(s));
-        parseTemplate(ins.parse[i], s);
-    }
-}
-
-void Interpreter::parseTemplate(const std::vector<TemplateItem>& items, const std::string& s) {
-    const size_t len = s.size();
-    size_t start = 0, lastMatch = 0;
-    std::vector<const TemplateItem*> pending;
-    // Gives the pending targets the words of s[begin, end): one word each, the rest to the
-    // last.
-    auto assignSection = [&](size_t begin, size_t end) {
-        std::string_view section = std::string_view(s).substr(begin, end > begin ? end - begin : 0);
-        size_t p = 0;
-        for (size_t k = 0; k < pending.size(); ++k) {
-            std::string value;
-            if (k + 1 == pending.size()) {
-                value = std::string(section.substr(std::min(p, section.size())));
-            } else {
-                while (p < section.size() && isWhite(section[p])) ++p;
-                size_t q = p;
-                while (q < section.size() && !isWhite(section[q])) ++q;
-                value = std::string(section.substr(p, q - p));
-                p = q < section.size() ? q + 1 : q;
-            }
-            if (pending[k]->target) assign(*pending[k]->target, std::move(value));
-        }
-        pending.clear();
-    };
-    auto position = [&](const TemplateItem& item) -> int64_t {
-        if (!item.target) return item.position;
-        std::string v = fetch(*item.target);
-        auto n = parseNumber(v);
-        auto w = n ? wholeNumber(*n, current_->numeric.digits) : std::nullopt;
-        if (!w || *w < 0)
-            fail(26,
-                 "a position in a template must be a whole number 0 or more, found " + showValue(v),
-                 item.where);
-        return *w;
-    };
-    for (const TemplateItem& item : items) {
-        switch (item.kind) {
-        case TemplateKind::Target:
-            pending.push_back(&item);
-            break;
-        case TemplateKind::Literal:
-        case TemplateKind::VarPattern: {
-            std::string pattern =
-                item.kind == TemplateKind::Literal ? item.text : fetch(*item.target);
-            size_t found = pattern.empty() ? std::string::npos : s.find(pattern, start);
-            if (found == std::string::npos) {
-                assignSection(start, len);
-                start = lastMatch = len;
-            } else {
-                assignSection(start, found);
-                lastMatch = found;
-                start = found + pattern.size();
-            }
-            break;
-        }
-        case TemplateKind::Absolute:
-        case TemplateKind::Relative: {
-            int64_t target;
-            if (item.kind == TemplateKind::Absolute) {
-                target = position(item) - 1;
-                if (target < 0) target = 0;
-            } else {
-                int64_t delta = position(item);
-                target = static_cast<int64_t>(lastMatch) + (item.negative ? -delta : delta);
-            }
-            target = std::clamp<int64_t>(target, 0, static_cast<int64_t>(len));
-            size_t t = static_cast<size_t>(target);
-            assignSection(start, t > start ? t : len);
-            start = lastMatch = t;
-            break;
-        }
-        }
-    }
-    assignSection(start, len);
 }
 
 uint64_t Interpreter::nextRandom() {

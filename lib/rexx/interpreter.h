@@ -1,4 +1,6 @@
-// rexx: executes a parsed program. Internal to lib/rexx; rexx.h is the public face.
+// rexx: executes a parsed program. Internal to lib/rexx; rexx.h is the public face. The clause
+// loop, expressions, calls and conditions are interpreter.cpp; DO, END and SELECT control.cpp;
+// the other instructions instructions.cpp; the built-in functions builtins*.cpp.
 #pragma once
 
 #include "base/diagnostics.h"
@@ -49,7 +51,41 @@ struct Activation {
 
 using Args = std::vector<std::optional<std::string>>;
 
-struct ControlStack;
+// An active DO or SELECT.
+struct LoopFrame {
+    size_t open = 0; // the DO or SELECT instruction
+    bool select = false;
+    bool matched = false; // SELECT: a WHEN was true, or OTHERWISE was reached
+    bool loop = false;
+    std::optional<Number> to;
+    Number by = fromInteger(1);
+    // TO and BY as plain integers, for the integer fast path of the loop.
+    std::optional<int64_t> toInteger;
+    std::optional<int64_t> byInteger = 1;
+    std::optional<int64_t> remaining; // FOR, or the count of DO expr
+};
+
+// How a routine or an INTERPRET ended: by RETURN, with or without a value, or by running
+// off its end.
+struct Completion {
+    bool returned = false;
+    std::optional<std::string> value;
+};
+
+// One program text running in one activation: the next clause and the DOs and SELECTs it is
+// inside. Each clause kind's executor reads it and moves `pc` on.
+struct Execution {
+    Execution(const Program& code, Activation& activation, bool isInterpreted, size_t start)
+        : program(code), act(activation), interpreted(isInterpreted), pc(start) {}
+
+    const Program& program;
+    Activation& act;
+    bool interpreted; // the code of an INTERPRET
+    size_t pc;
+    std::vector<LoopFrame> frames;
+    Completion done;
+    bool finished = false; // RETURN ended the routine
+};
 
 class Interpreter {
   public:
@@ -68,14 +104,33 @@ class Interpreter {
     std::deque<std::string>& queue() { return queue_; }
 
   private:
-    struct Completion {
-        bool returned = false;
-        std::optional<std::string> value;
-    };
-
     Completion execute(const Program& program, size_t pc, Activation& act, bool interpreted);
-    void executeClause(const Program& program, size_t& pc, Activation& act, bool interpreted,
-                       ControlStack& stack, Completion& done, bool& finished);
+    void executeClause(Execution& ex);
+
+    // One executor per kind of clause (control.cpp, instructions.cpp). Those given the
+    // Execution choose the next clause themselves; after the others it is the one that follows.
+    void doInstruction(Execution& ex, const Instruction& ins);
+    void endInstruction(Execution& ex, const Instruction& ins);
+    void whenInstruction(Execution& ex, const Instruction& ins);
+    void otherwiseInstruction(Execution& ex, const Instruction& ins);
+    void leaveOrIterate(Execution& ex, const Instruction& ins);
+    void returnInstruction(Execution& ex, const Instruction& ins);
+    void interpretInstruction(Execution& ex, const Instruction& ins);
+    void trapInstruction(const Instruction& ins, Activation& act);
+    void addressInstruction(const Instruction& ins, Activation& act);
+    void callInstruction(const Instruction& ins, Activation& act);
+    void dropInstruction(const Instruction& ins);
+    void upperInstruction(const Instruction& ins);
+    void optionsInstruction(const Instruction& ins, Activation& act);
+    void numericInstruction(const Instruction& ins, Activation& act);
+    void traceInstruction(const Instruction& ins, Activation& act);
+    void procedureInstruction(const Instruction& ins, Activation& act);
+    void parseInstruction(const Instruction& ins);
+
+    // DO loops: the test at the top, the step at END, and LEAVE/ITERATE's search.
+    bool loopContinues(Execution& ex, LoopFrame& f);
+    void stepLoop(Execution& ex, size_t frameIndex);
+    LoopFrame& activeSelect(Execution& ex, const Instruction& ins);
 
     std::string evaluate(const Expr& e);
     std::string evaluateBinary(const Expr& e);
@@ -95,10 +150,7 @@ class Interpreter {
     void command(const std::string& env, const std::string& text, const SourceLocation& where);
     void raise(Condition c, const std::string& description, const SourceLocation& where);
     [[noreturn]] void jumpTo(const std::string& label, const SourceLocation& where);
-    void parseInstruction(const Instruction& ins);
     void parseTemplate(const std::vector<TemplateItem>& items, const std::string& source);
-    void procedure(const Instruction& ins, Activation& act);
-    void interpret(const Instruction& ins, Activation& act, Completion& done, bool& finished);
     void countClause(const SourceLocation& where);
 
     const Program& program_;
