@@ -1,9 +1,16 @@
 include(GoogleTest)
 
 # The workplace's shared reference material (original scripts, test data) sits beside the
-# clone; tests that need it read it in place and skip with a message where it is absent.
+# clone; tests that need it read it in place and skip with a message where it is absent (fail,
+# under CI=true).
 set(RS_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared reference material")
 get_filename_component(RS_SHARED_DIR "${RS_SHARED_DIR}" ABSOLUTE)
+
+# Every test may report a missing prerequisite (tests/support/prerequisites.h): a visible skip,
+# or a failure when the environment has CI=true.
+add_library(rs_test_prerequisites INTERFACE)
+target_include_directories(rs_test_prerequisites INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(rs_test_prerequisites INTERFACE GTest::gtest)
 
 # The corruption and fuzz tests are built a second time with AddressSanitizer and UBSan
 # (tools/check); `sanitize_tests` builds just those.
@@ -14,7 +21,7 @@ add_custom_target(sanitize_tests)
 function(rs_add_test name)
   cmake_parse_arguments(T "SANITIZE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} rs_test_prerequisites GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RS_SHARED_DIR="${RS_SHARED_DIR}"
     RS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,6 +5,7 @@
 #include "image/compare.h"
 #include "image/image.h"
 #include "netpbm_oracle.h"
+#include "prerequisites.h"
 
 #include <cmath>
 #include <cstdio>
@@ -154,7 +155,7 @@ TEST(ImageFormats, TgaRoundTripIsExact) {
 }
 
 TEST(ImageFormats, OurTgaDecodesTheSameInTgatoppm) {
-    if (!test::findTool("tgatoppm")) GTEST_SKIP() << "netpbm's tgatoppm is not on PATH";
+    if (!test::findTool("tgatoppm")) RS_SKIP_MISSING("netpbm's tgatoppm is not on PATH");
     TempDir tmp;
     Image image = noise(31, 9, 3, 77);
     std::string path = tmp.file("ours.tga");
@@ -216,8 +217,8 @@ TEST(ImageFormats, JpegQuality75WithinTolerance) {
 
 TEST(ImageFormats, SharedTgaFilesMatchTgatoppm) {
     std::string dir = test::sharedDir() + "/data/tga";
-    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
-    if (!test::findTool("tgatoppm")) GTEST_SKIP() << "netpbm's tgatoppm is not on PATH";
+    if (!std::filesystem::is_directory(dir)) RS_SKIP_MISSING(dir << " is absent");
+    if (!test::findTool("tgatoppm")) RS_SKIP_MISSING("netpbm's tgatoppm is not on PATH");
     TempDir tmp;
     std::vector<std::string> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -262,7 +263,7 @@ TEST(ImageFormats, SharedTgaFilesMatchTgatoppm) {
 
 TEST(ImageFormats, KnownTgaPixels) {
     std::string dir = test::sharedDir() + "/data/tga";
-    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
+    if (!std::filesystem::is_directory(dir)) RS_SKIP_MISSING(dir << " is absent");
     // dither_rle24_topleft.tga stores rows top first, jumbo_dog_half_uncomp32.tga bottom first;
     // both must come out with row 0 at the top. The values were read from the files' bytes by
     // hand (RLE packets and BGRA order undone), independently of any TGA library.
@@ -292,7 +293,7 @@ TEST(ImageFormats, KnownTgaPixels) {
 }
 
 TEST(ImageFormats, PngFromNetpbmGreyPaletteSixteenBitAndAlpha) {
-    if (!test::findTool("pnmtopng")) GTEST_SKIP() << "netpbm's pnmtopng is not on PATH";
+    if (!test::findTool("pnmtopng")) RS_SKIP_MISSING("netpbm's pnmtopng is not on PATH");
     TempDir tmp;
     // Grey: a PGM becomes a greyscale PNG, which we read as RGB.
     std::string pgm = "P5\n3 1\n255\n";
@@ -386,7 +387,7 @@ TEST(ImageFormats, DecodingMemoryNeverReadsTheNamedFile) {
 
 TEST(ImageFormats, SharedBrushesAllLoad) {
     std::string dir = test::sharedDir() + "/scenes/original/brushes";
-    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
+    if (!std::filesystem::is_directory(dir)) RS_SKIP_MISSING(dir << " is absent");
     int loaded = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         SCOPED_TRACE(entry.path().string());
@@ -402,8 +403,8 @@ TEST(ImageFormats, SharedBrushesAllLoad) {
 
 TEST(ImageFormats, SharedPngBrushesMatchPngtopam) {
     std::string dir = test::sharedDir() + "/scenes/original/brushes";
-    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
-    if (!test::findTool("pngtopam")) GTEST_SKIP() << "netpbm's pngtopam is not on PATH";
+    if (!std::filesystem::is_directory(dir)) RS_SKIP_MISSING(dir << " is absent");
+    if (!test::findTool("pngtopam")) RS_SKIP_MISSING("netpbm's pngtopam is not on PATH");
     TempDir tmp;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
         std::string ext = entry.path().extension().string();

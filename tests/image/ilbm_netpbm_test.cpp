@@ -5,6 +5,7 @@
 #include "image/compare.h"
 #include "image/ilbm.h"
 #include "netpbm_oracle.h"
+#include "prerequisites.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,8 +21,8 @@ using test::TempDir;
 #define RS_REQUIRE_NETPBM()                                                                        \
     do {                                                                                           \
         if (!test::findTool("ilbmtoppm") || !test::findTool("ppmtoilbm"))                          \
-            GTEST_SKIP() << "netpbm's ilbmtoppm/ppmtoilbm are not on PATH (Debian package "        \
-                            "netpbm); the ILBM oracle tests cannot run";                           \
+            RS_SKIP_MISSING("netpbm's ilbmtoppm/ppmtoilbm are not on PATH (Debian package "        \
+                            "netpbm); the ILBM oracle tests cannot run");                          \
     } while (0)
 
 Expected<Image> decodeFile(const std::string& path, const IlbmReadOptions& options = {}) {
@@ -128,8 +129,7 @@ TEST(IlbmOracle, SharedFilesMatchIlbmtoppm) {
     int compared = 0;
     for (const std::string& dir : dirs) {
         if (!std::filesystem::is_directory(dir)) {
-            std::printf("[  SKIP    ] %s is absent: its ILBM files are not compared\n",
-                        dir.c_str());
+            test::noteMissing(dir + " is absent: its ILBM files are not compared");
             continue;
         }
         for (const std::string& file : iffFilesIn(dir)) {
@@ -149,13 +149,13 @@ TEST(IlbmOracle, SharedFilesMatchIlbmtoppm) {
             ++compared;
         }
     }
-    if (compared == 0) GTEST_SKIP() << "no shared ILBM files found under " << test::sharedDir();
+    if (compared == 0) RS_SKIP_MISSING("no shared ILBM files found under " << test::sharedDir());
 }
 
 TEST(IlbmOracle, NibbleColormapOptionMatchesAdjustcolors) {
     RS_REQUIRE_NETPBM();
     std::string dir = test::sharedDir() + "/data/ilbm";
-    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent";
+    if (!std::filesystem::is_directory(dir)) RS_SKIP_MISSING(dir << " is absent");
     TempDir tmp;
     int compared = 0;
     for (const std::string& file : iffFilesIn(dir)) {

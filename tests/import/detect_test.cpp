@@ -1,5 +1,6 @@
 // Format detection by content, and what importObject says about files it cannot read.
 #include "base/error_codes.h"
+#include "prerequisites.h"
 #include "test_support.h"
 
 namespace rs::import::test {
@@ -32,7 +33,7 @@ TEST(Detect, SharedFilesByContentNotName) {
     };
     for (const auto& [file, format] : files) {
         auto bytes = readBytes(sharedPath(file));
-        if (!bytes) GTEST_SKIP() << "shared test data missing: " << sharedPath(file);
+        if (!bytes) RS_SKIP_MISSING("shared test data missing: " << sharedPath(file));
         // Binary formats by their first 16 bytes, like the original's type table; NFF text
         // may open with comments, so it gets the whole file (as importObject gives it).
         size_t n = format == Format::Nff ? bytes->size() : std::min<size_t>(bytes->size(), 16);
@@ -42,7 +43,7 @@ TEST(Detect, SharedFilesByContentNotName) {
 
 TEST(Detect, UnsupportedAndUnknown) {
     auto bytes = readBytes(sharedPath("data/lwo/ConcavePolygon.lwo"));
-    if (!bytes) GTEST_SKIP() << "shared test data missing: data/lwo/ConcavePolygon.lwo";
+    if (!bytes) RS_SKIP_MISSING("shared test data missing: data/lwo/ConcavePolygon.lwo");
     auto r = importBytes(*bytes, "ConcavePolygon.lwo");
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error().code, err::kObjectFormat);

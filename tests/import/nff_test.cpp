@@ -3,6 +3,7 @@
 #include "base/error_codes.h"
 #include "import/triangulate.h"
 #include "math/align.h"
+#include "prerequisites.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -72,7 +73,7 @@ SpdExpect spdExpect(const std::string& name, int n) {
 
 void checkSpd(const std::string& relative, const std::string& name, int sizeFactor) {
     auto bytes = readBytes(sharedPath(relative));
-    if (!bytes) GTEST_SKIP() << "shared test data missing: " << sharedPath(relative);
+    if (!bytes) RS_SKIP_MISSING("shared test data missing: " << sharedPath(relative));
     auto r = importBytes(*bytes, relative);
     ASSERT_TRUE(r) << r.error().message;
     SpdExpect e = spdExpect(name, sizeFactor);
@@ -185,7 +186,7 @@ TEST(NffFiles, OtherNffFiles) {
     for (const Case& c : cases) {
         SCOPED_TRACE(c.file);
         auto bytes = readBytes(sharedPath(std::string("data/nff/") + c.file));
-        if (!bytes) GTEST_SKIP() << "shared test data missing: data/nff/" << c.file;
+        if (!bytes) RS_SKIP_MISSING("shared test data missing: data/nff/" << c.file);
         auto r = importBytes(*bytes, c.file);
         ASSERT_TRUE(r) << r.error().message;
         EXPECT_EQ(r->spheres.size(), c.spheres);
@@ -199,7 +200,7 @@ TEST(NffFiles, OtherNffFiles) {
 TEST(NffFiles, Sense8DialectIsRejected) {
     for (const char* file : {"sense8_HOME4.NFF", "sense8_cokecan.nff", "sense8_teapot.nff"}) {
         auto bytes = readBytes(sharedPath(std::string("data/nff/") + file));
-        if (!bytes) GTEST_SKIP() << "shared test data missing: data/nff/" << file;
+        if (!bytes) RS_SKIP_MISSING("shared test data missing: data/nff/" << file);
         auto r = importBytes(*bytes, file);
         ASSERT_FALSE(r) << file;
         EXPECT_EQ(r.error().code, err::kObjectRead);

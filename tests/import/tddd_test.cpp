@@ -2,6 +2,7 @@
 // our own writer.
 #include "base/error_codes.h"
 #include "math/align.h"
+#include "prerequisites.h"
 #include "tddd_writer.h"
 #include "test_support.h"
 
@@ -291,7 +292,7 @@ TEST(TdddFiles, BigMeshUnsignedCounts) {
 
 void expectLocatedError(const std::string& file, std::initializer_list<std::string> parts) {
     auto bytes = readBytes(sharedPath("data/tddd/" + file));
-    if (!bytes) GTEST_SKIP() << "shared test data missing: data/tddd/" << file;
+    if (!bytes) RS_SKIP_MISSING("shared test data missing: data/tddd/" << file);
     auto r = importBytes(*bytes, file);
     ASSERT_FALSE(r) << file << " must be rejected";
     EXPECT_EQ(r.error().code, err::kObjectRead);

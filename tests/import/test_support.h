@@ -2,6 +2,7 @@
 #pragma once
 
 #include "import/import.h"
+#include "prerequisites.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -28,7 +29,7 @@ inline std::optional<std::vector<uint8_t>> readBytes(const std::string& path) {
 #define RS_READ_SHARED_OR_SKIP(var, relative)                                                      \
     auto var##_opt = ::rs::import::test::readBytes(::rs::import::test::sharedPath(relative));      \
     if (!var##_opt)                                                                                \
-        GTEST_SKIP() << "shared test data missing: " << ::rs::import::test::sharedPath(relative);  \
+        RS_SKIP_MISSING("shared test data missing: " << ::rs::import::test::sharedPath(relative)); \
     const std::vector<uint8_t>& var = *var##_opt
 
 inline Expected<ImportedObject> importBytes(const std::vector<uint8_t>& bytes,

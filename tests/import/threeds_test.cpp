@@ -2,6 +2,7 @@
 // lib3ds, an independent reader, on meshes, counts, bounding boxes and face materials.
 #include "base/error_codes.h"
 #include "math/align.h"
+#include "prerequisites.h"
 #include "test_support.h"
 
 #include <algorithm>
@@ -32,7 +33,7 @@ std::vector<std::string> threeDsFiles() {
 
 TEST(ThreeDsFiles, EveryFileImportsExceptTheEmptyOne) {
     auto files = threeDsFiles();
-    if (files.empty()) GTEST_SKIP() << "shared test data missing: " << sharedPath("data/3ds");
+    if (files.empty()) RS_SKIP_MISSING("shared test data missing: " << sharedPath("data/3ds"));
     for (const std::string& file : files) {
         SCOPED_TRACE(file);
         auto bytes = readBytes(sharedPath("data/3ds/" + file));
@@ -125,7 +126,7 @@ struct Reference {
 
 TEST(ThreeDsLib3ds, CountsBoxesAndMaterialsAgree) {
     auto files = threeDsFiles();
-    if (files.empty()) GTEST_SKIP() << "shared test data missing: " << sharedPath("data/3ds");
+    if (files.empty()) RS_SKIP_MISSING("shared test data missing: " << sharedPath("data/3ds"));
     for (const std::string& file : files) {
         if (file == "empty_invalid.3ds") continue;
         SCOPED_TRACE(file);
@@ -225,8 +226,8 @@ TEST(ThreeDsLib3ds, CountsBoxesAndMaterialsAgree) {
 #else
 
 TEST(ThreeDsLib3ds, CountsBoxesAndMaterialsAgree) {
-    GTEST_SKIP() << "lib3ds (Debian lib3ds-dev) was not found at configure time; the "
-                    "cross-check against an independent 3DS reader did not run";
+    RS_SKIP_MISSING("lib3ds (Debian lib3ds-dev) was not found at configure time; the "
+                    "cross-check against an independent 3DS reader did not run");
 }
 
 #endif

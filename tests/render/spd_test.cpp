@@ -5,6 +5,7 @@
 // (another renderer's lighting model), so the thresholds are loose; the same picture mirrored
 // scores far worse on every database (MirroredSceneFails checks that for each).
 #include "base/files.h"
+#include "prerequisites.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -41,7 +42,7 @@ Image boxDownsample(const Image& in, uint32_t factor) {
 TEST_P(Spd, RendersLikeTheReferencePicture) {
     std::string shared = test::sharedDir();
     if (shared.empty())
-        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+        RS_SKIP_MISSING("the shared reference directory " << RS_SHARED_DIR << " is absent");
     const SpdCase& c = GetParam();
     std::string script = std::string(RS_SOURCE_DIR) + "/scenes/spd/" + c.name + ".ray";
     auto text = readFile(script);

@@ -2,6 +2,7 @@
 // formulas, and the original renderer's own pictures of scripts that use them.
 #include "base/files.h"
 #include "image/compare.h"
+#include "prerequisites.h"
 #include "spec_camera.h"
 #include "test_support.h"
 
@@ -243,7 +244,7 @@ class Original : public ::testing::TestWithParam<OriginalCase> {};
 TEST_P(Original, MatchesTheOriginalRender) {
     std::string shared = test::sharedDir();
     if (shared.empty())
-        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+        RS_SKIP_MISSING("the shared reference directory " << RS_SHARED_DIR << " is absent");
     const OriginalCase& c = GetParam();
     std::string dir = shared + "/scenes/original/renders/";
     for (bool hires : {false, true}) {
@@ -291,7 +292,7 @@ INSTANTIATE_TEST_SUITE_P(Scripts, Original,
 TEST(OriginalMarble, SameBackgroundAndColoursWithOurOwnNoise) {
     std::string shared = test::sharedDir();
     if (shared.empty())
-        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+        RS_SKIP_MISSING("the shared reference directory " << RS_SHARED_DIR << " is absent");
     std::string dir = shared + "/scenes/original/renders/";
     auto cmds = readFile(dir + "marble.cmds");
     ASSERT_TRUE(cmds);

@@ -2,6 +2,7 @@
 // errors of a missing, malformed or foreign file.
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
+#include "prerequisites.h"
 #include "test_support.h"
 
 #include <cmath>
@@ -122,7 +123,7 @@ TEST_F(LoadObj, Errors) {
 TEST(LoadObjShared, TdddCubeAndMalformedFiles) {
     std::string shared = test::sharedDir();
     if (shared.empty())
-        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+        RS_SKIP_MISSING("the shared reference directory " << RS_SHARED_DIR << " is absent");
     std::string dir = shared + "/data/tddd";
     for (const char* bad : {"truncated.iob", "badsize.iob", "badindex.iob"}) {
         std::string errors;
@@ -140,7 +141,7 @@ TEST(LoadObjShared, TdddCubeAndMalformedFiles) {
 TEST(LoadObjShared, DegenerateTrianglesOfA3dsFileAreCountedInWarning4) {
     std::string shared = test::sharedDir();
     if (shared.empty())
-        GTEST_SKIP() << "the shared reference directory " << RS_SHARED_DIR << " is absent";
+        RS_SKIP_MISSING("the shared reference directory " << RS_SHARED_DIR << " is absent");
     std::string errors;
     auto file = test::compile("OBJECTPATH " + shared +
                                   "/data/3ds\nLOADOBJ UniversityRacer_chairs.3ds\nSTARTRENDER\n",

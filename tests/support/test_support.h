@@ -10,7 +10,7 @@
 
 namespace rs::test {
 
-// The shared reference directory, or empty when it is absent (tests then GTEST_SKIP).
+// The shared reference directory, or empty when it is absent (tests then RS_SKIP_MISSING).
 std::string sharedDir();
 
 // Compiles plain command text; on error returns nothing and puts the diagnostics in `errors`.

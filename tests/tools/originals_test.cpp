@@ -3,6 +3,7 @@
 // the others fail with a located error that names what is missing.
 #include "base/files.h"
 #include "image/image.h"
+#include "prerequisites.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -40,8 +41,8 @@ std::string arexxDir() {
 TEST(OriginalScripts, EveryScriptPrintsItsCommandStream) {
     std::string dir = arexxDir();
     if (dir.empty())
-        GTEST_SKIP() << "the original scripts (" << RS_SHARED_DIR
-                     << "/scenes/original/arexx) are absent";
+        RS_SKIP_MISSING("the original scripts (" << RS_SHARED_DIR
+                                                 << "/scenes/original/arexx) are absent");
     int scripts = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
         ++scripts;
@@ -84,7 +85,7 @@ const std::map<std::string, std::string> kExpected = {
 
 TEST(OriginalScripts, CompileOrFailWithALocatedReason) {
     std::string dir = arexxDir();
-    if (dir.empty()) GTEST_SKIP() << "the original scripts are absent";
+    if (dir.empty()) RS_SKIP_MISSING("the original scripts are absent");
     fs::path out = fs::temp_directory_path() / ("rs_orig_" + std::to_string(getpid()));
     fs::create_directories(out);
     for (const auto& [name, expected] : kExpected) {
@@ -109,7 +110,7 @@ TEST(OriginalScripts, CompileOrFailWithALocatedReason) {
 // command-stream test in render_test: a few rim pixels may differ).
 TEST(OriginalScripts, TheCompilingOnesRenderWithTheRexxFrontEnd) {
     std::string dir = arexxDir();
-    if (dir.empty()) GTEST_SKIP() << "the original scripts are absent";
+    if (dir.empty()) RS_SKIP_MISSING("the original scripts are absent");
     fs::path out = fs::temp_directory_path() / ("rs_orig_render_" + std::to_string(getpid()));
     fs::create_directories(out);
     int rendered = 0;
