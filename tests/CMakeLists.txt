@@ -35,7 +35,7 @@ function(rs_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endfunction()
 
-foreach(dir support base script rexx scene sceneio octree texture image import render tools)
+foreach(dir support base script rexx scene sceneio octree texture image import render tools text)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

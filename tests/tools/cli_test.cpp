@@ -3,6 +3,7 @@
 #include "base/files.h"
 #include "image/compare.h"
 #include "image/image.h"
+#include "prerequisites.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -154,7 +155,7 @@ TEST_F(Cli, RenderEveryJobToItsSavepicNames) {
 
 TEST_F(Cli, IlbmOutputReadsBackThroughNetpbm) {
     if (run("command -v ilbmtoppm").status != 0)
-        GTEST_SKIP() << "netpbm's ilbmtoppm is not installed";
+        RS_SKIP_MISSING("netpbm's ilbmtoppm is not installed");
     std::string script = write("scene.ray", kScene);
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
     ASSERT_EQ(run(kRsrun + " " + path("scene.rsb") + " -C " + dir_.string()).status, 0);
@@ -208,18 +209,22 @@ TEST_F(Cli, RsrunRefusesBadFilesAndBadRequests) {
     EXPECT_FALSE(cut.err.empty());
 }
 
-TEST_F(Cli, RsdumpTextAndJson) {
+// What rsdump prints is checked whole by the text-driven cases (tests/text/dump, tests/text/json);
+// here what they cannot see: both forms print the same text for the same file every time, and a
+// file that is not there is refused.
+TEST_F(Cli, RsdumpIsStableAndRefusesAMissingFile) {
     std::string script = write("scene.ray", kScene);
     ASSERT_EQ(run(kRsc + " " + script + " -o " + path("scene.rsb")).status, 0);
-    Result text = run(kRsdump + " " + path("scene.rsb"));
-    EXPECT_EQ(text.status, 0);
-    EXPECT_NE(text.out.find("jobs: 2"), std::string::npos);
-    EXPECT_NE(text.out.find("name: \"quick.png\""), std::string::npos);
-    EXPECT_EQ(text.out, run(kRsdump + " " + path("scene.rsb")).out) << "stable";
-    Result json = run(kRsdump + " --json " + path("scene.rsb"));
-    EXPECT_EQ(json.status, 0);
-    EXPECT_NE(json.out.find("\"quick\": true"), std::string::npos);
-    EXPECT_EQ(run(kRsdump + " " + path("nothing.rsb")).status, 1);
+    for (const std::string& form : {std::string(), std::string(" --json")}) {
+        Result first = run(kRsdump + form + " " + path("scene.rsb"));
+        EXPECT_EQ(first.status, 0) << form;
+        EXPECT_GT(first.out.size(), 1000u) << form;
+        EXPECT_EQ(first.out, run(kRsdump + form + " " + path("scene.rsb")).out) << form;
+    }
+    Result missing = run(kRsdump + " " + path("nothing.rsb"));
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_EQ(missing.out, "");
+    EXPECT_EQ(missing.err.rfind("rsdump: error: ", 0), 0u) << missing.err;
 }
 
 } // namespace

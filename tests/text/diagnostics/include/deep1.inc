@@ -1,0 +1,1 @@
+INCLUDE deep2.inc

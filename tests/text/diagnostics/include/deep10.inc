@@ -1,0 +1,1 @@
+INCLUDE deep11.inc

@@ -1,0 +1,1 @@
+NEWSURFACE too_deep

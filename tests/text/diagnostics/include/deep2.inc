@@ -1,0 +1,1 @@
+INCLUDE deep3.inc

@@ -1,0 +1,1 @@
+INCLUDE deep4.inc

@@ -1,0 +1,1 @@
+INCLUDE deep5.inc

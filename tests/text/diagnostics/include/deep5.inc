@@ -1,0 +1,1 @@
+INCLUDE deep6.inc

@@ -1,0 +1,1 @@
+INCLUDE deep7.inc

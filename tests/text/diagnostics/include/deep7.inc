@@ -1,0 +1,1 @@
+INCLUDE deep8.inc

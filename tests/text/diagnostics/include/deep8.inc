@@ -1,0 +1,1 @@
+INCLUDE deep9.inc

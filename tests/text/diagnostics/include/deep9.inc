@@ -1,0 +1,1 @@
+INCLUDE deep10.inc
