@@ -1,5 +1,6 @@
 # The REXX oracle is Regina REXX (Debian: regina-rexx, libregina3-dev). It has no CMake
-# package; without it the oracle tests skip with a message.
+# package; without it the live oracle tests skip with a message (fail under CI=true), and the
+# corpus is checked against Regina's output committed beside each program.
 find_path(REGINA_INCLUDE_DIR rexxsaa.h)
 find_library(REGINA_LIBRARY regina)
 
@@ -21,7 +22,7 @@ endif()
 
 rs_add_test(rexx_tests
   SOURCES number_test.cpp interpreter_test.cpp oracle_test.cpp
-  LIBS rs_rexx_harness)
+  LIBS rs_rexx_harness rs_test_expected)
 target_compile_definitions(rexx_tests PRIVATE RS_REXX_ORACLE="${RS_REXX_ORACLE}")
 if(TARGET rexx_oracle)
   add_dependencies(rexx_tests rexx_oracle)
