@@ -274,8 +274,14 @@ Parameters parametersWithDefaults(Kind kind, std::span<const float> given) {
 
 void apply(Kind kind, const Parameters& params, const TextureAxes& axes, const glm::vec3& hitWorld,
            Patch& patch) {
+    auto finite = [](const glm::dvec3& v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
     glm::dvec3 h = textureSpacePoint(axes, hitWorld);
     glm::dvec3 p = h / glm::dvec3(axes.size);
+    // A point the texture cannot place has no texture value; acting on it would spread NaN
+    // through the shading. Radial alone never divides by the axes' lengths.
+    if (!finite(h) || (kind != Kind::Radial && !finite(p))) return;
     switch (kind) {
     case Kind::Checker:
         return checker(params, p, patch);

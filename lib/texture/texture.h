@@ -34,6 +34,8 @@
 //                on p = h ⊘ size like the native texture's pre-divided point.
 // Blends are value := w·value + (1 − w)·param/255 for diffuse, reflect and transpar alike.
 // Octave counts are truncated towards zero and clamped to [0, kMaxNoiseOctaves].
+// A point a texture cannot place (a hit that is not finite, or for all but radial an axis of
+// length 0, as an actor's size passing through 0 gives) leaves the patch unchanged.
 #pragma once
 
 #include "texture/noise.h"

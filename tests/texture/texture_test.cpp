@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -537,19 +538,61 @@ TEST(Textures, LeaveSpecularAndDifftransAlone) {
     }
 }
 
+bool finite(const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// What every texture keeps, whatever it is given: finite colours, a unit normal, and specular
+// and difftrans as they were (only brushes change those).
+void expectSane(const Patch& patch, const char* what) {
+    EXPECT_TRUE(finite(patch.diffuse) && finite(patch.reflect) && finite(patch.transpar))
+        << what << ": non-finite colour";
+    EXPECT_TRUE(finite(patch.normal)) << what << ": non-finite normal";
+    EXPECT_NEAR(glm::length(patch.normal), 1.0f, 1e-5f) << what;
+    expectSame(patch.specular, objectPatch().specular, what);
+    expectSame(patch.difftrans, objectPatch().difftrans, what);
+}
+
 TEST(Textures, SurviveDegenerateInput) {
     TextureAxes zeroSize;
     zeroSize.size = {0, 0, 0};
+    TextureAxes flat; // one axis of length 0, as an actor's size passing through 0 makes it
+    flat.size = {32, 0, 32};
     const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
     for (std::size_t k = 0; k < knownTextureNames().size(); ++k) {
         Kind kind = static_cast<Kind>(k);
-        Parameters huge = defaultParameters(kind);
+        SCOPED_TRACE(std::string(textureName(kind)));
+        const Parameters& p = defaultParameters(kind);
+        // A point the texture cannot place leaves the patch as it was.
+        for (glm::vec3 hit :
+             {glm::vec3(inf, -inf, 1e30f), glm::vec3(nan, 0, 0), glm::vec3(0, -inf, 0)})
+            EXPECT_TRUE(unchanged(applied(kind, p, TextureAxes{}, hit), objectPatch()))
+                << "a non-finite hit";
+        for (glm::vec3 hit : {glm::vec3(1, 2, 3), glm::vec3(0, 0, 0)}) {
+            Patch degenerate = applied(kind, p, zeroSize, hit);
+            expectSane(degenerate, "axes of length 0");
+            expectSane(applied(kind, p, flat, hit), "an axis of length 0");
+            // Radial measures in world units and never divides by the axes' lengths.
+            if (kind == Kind::Radial)
+                EXPECT_TRUE(unchanged(degenerate, applied(kind, p, TextureAxes{}, hit)));
+            else
+                EXPECT_TRUE(unchanged(degenerate, objectPatch())) << "axes of length 0";
+        }
+        // Octave counts clamp, so this returns at once; the colours are the parameters'.
+        Parameters huge = p;
         huge.fill(1e30f);
-        Patch patch = objectPatch();
-        apply(kind, defaultParameters(kind), zeroSize, {1, 2, 3}, patch);
-        apply(kind, defaultParameters(kind), TextureAxes{}, {inf, -inf, 1e30f}, patch);
-        apply(kind, huge, TextureAxes{}, {1, 2, 3}, patch); // octaves clamp, no stall
-        SUCCEED();
+        for (glm::vec3 hit : samplePoints(20, 50.0f, 7))
+            expectSane(applied(kind, huge, {}, hit), "huge");
+        // The same points with sane parameters, for comparison: the texture did act somewhere.
+        bool acted = false;
+        for (glm::vec3 hit : samplePoints(500, 50.0f, 7)) {
+            Patch normal = applied(
+                kind, p, TextureAxes{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}}, hit);
+            expectSane(normal, "ordinary");
+            acted = acted || !unchanged(normal, objectPatch());
+        }
+        EXPECT_TRUE(acted) << "the texture never changed the patch: the checks above prove nothing";
     }
 }
 
