@@ -71,7 +71,7 @@ const std::vector<Suite>& suites() {
          fs::path(RS_SHARED_DIR) / "scenes" / "original" / "arexx",
          {".ray", ".sce"},
          false,
-         "the original Amiga scripts (the shared reference directory)"},
+         "the original Amiga scripts of the shared reference directory"},
     };
     return kSuites;
 }
@@ -254,9 +254,10 @@ std::string transcriptOf(const Case& c, const fs::path& scratch) {
     return normalised(t, scratch);
 }
 
-// GoogleTest names a failing case by its expected file, not by its bytes.
+// GoogleTest (and CTest's test names) show a case as its expected file under tests/text, not
+// as its bytes.
 void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.expected.string();
+    *os << fs::relative(c.expected, RS_TEST_DIR).generic_string();
 }
 
 class TextCase : public ::testing::TestWithParam<Case> {};
@@ -268,7 +269,7 @@ TEST_P(TextCase, MatchesItsExpectedOutput) {
     if (c.input.empty()) {
         std::error_code ec;
         if (!fs::is_directory(c.suite->inputs, ec) && !c.suite->missing.empty())
-            RS_SKIP_MISSING(c.suite->missing << " at " << c.suite->inputs.string());
+            RS_SKIP_MISSING(c.suite->missing << " are not at " << c.suite->inputs.string());
         if (test::updatingExpectations()) {
             fs::remove(c.expected);
             return;
