@@ -288,8 +288,8 @@ TEST_P(TextCase, MatchesItsExpectedOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Text, TextCase, ::testing::ValuesIn(discoverCases()),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                             return info.param.name;
+                         [](const ::testing::TestParamInfo<Case>& param) {
+                             return param.param.name;
                          });
 
 // The corpus keeps its size: a suite that lost its cases would otherwise pass with nothing.
