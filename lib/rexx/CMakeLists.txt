@@ -1,6 +1,14 @@
 add_library(rs_rexx STATIC
   builtins.cpp
+  builtins_conversion.cpp
+  builtins_environment.cpp
+  builtins_math.cpp
+  builtins_number.cpp
+  builtins_string.cpp
+  builtins_word.cpp
+  control.cpp
   errors.cpp
+  instructions.cpp
   interpreter.cpp
   lexer.cpp
   number.cpp
