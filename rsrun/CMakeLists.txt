@@ -1,5 +1,5 @@
 add_executable(rsrun rsrun.cpp)
-target_link_libraries(rsrun PRIVATE rs_render rs_sceneio rs_dump rs_script CLI11::CLI11)
+target_link_libraries(rsrun PRIVATE rs_run CLI11::CLI11)
 
 add_executable(rsdump rsdump.cpp)
 target_link_libraries(rsdump PRIVATE rs_sceneio rs_dump CLI11::CLI11)

@@ -2,6 +2,7 @@ add_library(rs_base STATIC
   diagnostics.cpp
   error_codes.cpp
   files.cpp
+  numbers.cpp
   progress.cpp
   source.cpp
 )

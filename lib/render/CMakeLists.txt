@@ -14,3 +14,7 @@ target_link_libraries(rs_render PUBLIC rs_schema rs_octree rs_texture rs_image r
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(geometry.cpp PROPERTIES COMPILE_OPTIONS "-falign-loops=64;-falign-jumps=64")
 endif()
+
+# What rsrun does (render/run.h): the render kernel with the scene file's reader and make rules.
+add_library(rs_run STATIC run.cpp)
+target_link_libraries(rs_run PUBLIC rs_render rs_sceneio rs_dump rs_base)

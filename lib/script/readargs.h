@@ -5,6 +5,8 @@
 // by the typed accessors.
 #pragma once
 
+#include "base/numbers.h"
+
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <optional>
@@ -82,8 +84,5 @@ class Arguments {
 std::variant<Arguments, ArgError> matchTemplate(const Template& tmpl,
                                                 const std::vector<ArgItem>& items, uint32_t end);
 
-// Number formats shared with other readers of scene text.
-bool parseReal(std::string_view text, float& out);
-bool parseInteger(std::string_view text, int64_t& out);
 
 } // namespace rs
