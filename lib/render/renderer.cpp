@@ -30,164 +30,181 @@ bool highContrast(const Image& first, uint32_t x, uint32_t y, const glm::vec3& t
     return false;
 }
 
-} // namespace
+// One render job: its settings worked out once, then the passes (renderJob at the end).
+class JobRender {
+  public:
+    JobRender(const fb::SceneFile& file, uint32_t jobIndex, const RenderOptions& options)
+        : options_(options), job_(*file.jobs()->Get(jobIndex)), cam_(*job_.camera()),
+          camera_(glm::dvec3(toGlm(*cam_.position())), glm::dvec3(toGlm(*cam_.viewpoint())),
+                  glm::dvec3(toGlm(*cam_.viewup())), cam_.fov_x(), cam_.fov_y(), job_.width(),
+                  job_.height()),
+          timeFrom_(options.timeFrom.value_or(job_.time_from())),
+          timeTo_(options.timeTo.value_or(options.timeFrom ? timeFrom_ : job_.time_to())),
+          reference_(options.referenceSide > 0),
+          n_(reference_               ? options.referenceSide
+             : options.antialias > 0 ? options.antialias
+                                     : job_.antialias()->samples()),
+          shader_(file, *file.scenes()->Get(job_.scene()), job_, lightSampling(),
+                  ShaderOptions{options.shortcuts}),
+          top_(job_.box_top()), bottom_(job_.box_bottom()), left_(job_.box_left()),
+          right_(job_.box_right()),
+          arena_(options.threads > 0 ? static_cast<int>(options.threads)
+                                     : tbb::task_arena::automatic) {
+        // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval,
+        // at even steps from FROM to TO, or one random time in each of m² even slots with
+        // RANDJIT. Only worth it when something moves.
+        timeSamples_ = job_.distrib_samples() * job_.distrib_samples();
+        blur_ = timeSamples_ > 1 && timeTo_ > timeFrom_ && shader_.hasActors();
+        shader_.poseAt(timeFrom_, staticPose_);
+        staticCamera_ = cameraAt(staticPose_);
+        // Depth of field needs the sub-rays of antialiasing (spec 4.4); a reference always has
+        // them.
+        aperture_ = cam_.aperture();
+        lens_ = aperture_ > 0.0 && (n_ > 1 || reference_);
+        jitter_ = job_.world()->random_jitter() || reference_;
+        everyPixel_ = reference_ || lens_;
+        const uint32_t rows = bottom_ - top_ + 1;
+        progressRows_ = n_ > 1 && !everyPixel_ ? 2 * rows : rows;
+    }
 
-Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOptions& options,
-                RenderStats* stats) {
-    auto start = std::chrono::steady_clock::now();
-    const fb::Job& job = *file.jobs()->Get(jobIndex);
-    const fb::Scene& scene = *file.scenes()->Get(job.scene());
-    const fb::Camera& cam = *job.camera();
-    Camera camera(glm::dvec3(toGlm(*cam.position())), glm::dvec3(toGlm(*cam.viewpoint())),
-                  glm::dvec3(toGlm(*cam.viewup())), cam.fov_x(), cam.fov_y(), job.width(),
-                  job.height());
-    const double timeFrom = options.timeFrom.value_or(job.time_from());
-    const double timeTo = options.timeTo.value_or(options.timeFrom ? timeFrom : job.time_to());
-    const bool reference = options.referenceSide > 0;
-    const uint32_t n = reference               ? options.referenceSide
-                       : options.antialias > 0 ? options.antialias
-                                               : job.antialias()->samples();
-    LightSampling lightSampling;
-    lightSampling.side = options.softShadow > 0 ? options.softShadow : job.distrib_softshadow();
-    lightSampling.jitter = job.world()->random_jitter();
-    lightSampling.adaptive = options.adaptiveSoftShadow.value_or(job.softshadow_adaptive());
-    lightSampling.seed = options.seed;
-    lightSampling.referenceSide = options.referenceSide;
-    ShaderOptions shaderOptions;
-    shaderOptions.shortcuts = options.shortcuts;
-    Shader shader(file, scene, job, lightSampling, shaderOptions);
+    Image render(RenderStats* stats) {
+        auto start = std::chrono::steady_clock::now();
+        // Pixels outside the render box keep the backdrop (or black).
+        Image image = Image::blank(job_.width(), job_.height(), 3);
+        for (uint32_t row = 0; row < job_.height(); ++row)
+            for (uint32_t x = 0; x < job_.width(); ++x)
+                toBytes(shader_.backdropAt({x, row, 0}), image.pixel(x, row));
+        if (!everyPixel_) firstPass(image);
+        std::vector<uint8_t> marked = supersampledPixels(image);
+        if (n_ > 1) supersample(image, marked);
+        if (options_.sampleMap) *options_.sampleMap = marked;
+        if (stats) {
+            *stats = RenderStats{};
+            for (const RayCounts& c : counts_) stats->rays += c;
+            stats->pixels = uint64_t{bottom_ - top_ + 1} * (right_ - left_ + 1);
+            stats->supersampled =
+                static_cast<uint64_t>(std::count(marked.begin(), marked.end(), 1));
+            stats->seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        return image;
+    }
 
-    // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval, at
-    // even steps from FROM to TO, or one random time in each of m² even slots with RANDJIT.
-    // Only worth it when something moves.
-    const uint32_t timeSamples = job.distrib_samples() * job.distrib_samples();
-    const bool blur = timeSamples > 1 && timeTo > timeFrom && shader.hasActors();
-    const glm::dvec3 eye0(toGlm(*cam.position())), look0(toGlm(*cam.viewpoint())),
-        up(toGlm(*cam.viewup()));
-    const int32_t eyeActor = cam.position_actor(), lookActor = cam.viewpoint_actor();
+  private:
+    LightSampling lightSampling() const {
+        LightSampling ls;
+        ls.side = options_.softShadow > 0 ? options_.softShadow : job_.distrib_softshadow();
+        ls.jitter = job_.world()->random_jitter();
+        ls.adaptive = options_.adaptiveSoftShadow.value_or(job_.softshadow_adaptive());
+        ls.seed = options_.seed;
+        ls.referenceSide = options_.referenceSide;
+        return ls;
+    }
+
     // The camera as its actors have moved it; unchanged when that would leave it degenerate.
-    auto cameraAt = [&](const ScenePose& pose) {
+    Camera cameraAt(const ScenePose& pose) const {
+        const glm::dvec3 eye0(toGlm(*cam_.position())), look0(toGlm(*cam_.viewpoint())),
+            up(toGlm(*cam_.viewup()));
         glm::dvec3 eye = eye0, look = look0;
-        if (const ActorPose* a = pose.of(eyeActor)) eye = glm::dvec3(a->toWorld(glm::vec3(eye0)));
-        if (const ActorPose* a = pose.of(lookActor))
+        if (const ActorPose* a = pose.of(cam_.position_actor()))
+            eye = glm::dvec3(a->toWorld(glm::vec3(eye0)));
+        if (const ActorPose* a = pose.of(cam_.viewpoint_actor()))
             look = glm::dvec3(a->toWorld(glm::vec3(look0)));
         glm::dvec3 dir = look - eye;
         if (glm::length(dir) <= 0 ||
             glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) <
                 tolerance::kParallelSine)
-            return camera;
-        return Camera(eye, look, up, cam.fov_x(), cam.fov_y(), job.width(), job.height());
-    };
-    ScenePose staticPose;
-    shader.poseAt(timeFrom, staticPose);
-    const Camera staticCamera = cameraAt(staticPose);
-    tbb::enumerable_thread_specific<ScenePose> scratchPoses;
+            return camera_;
+        return Camera(eye, look, up, cam_.fov_x(), cam_.fov_y(), job_.width(), job_.height());
+    }
 
-    // Depth of field needs the sub-rays of antialiasing (spec 4.4); a reference always has them.
-    const double aperture = cam.aperture();
-    const bool lens = aperture > 0.0 && (n > 1 || reference);
-    const bool jitter = job.world()->random_jitter() || reference;
-
-    // Pixels outside the render box keep the backdrop (or black).
-    Image image = Image::blank(job.width(), job.height(), 3);
-    for (uint32_t row = 0; row < job.height(); ++row)
-        for (uint32_t x = 0; x < job.width(); ++x)
-            toBytes(shader.backdropAt({x, row, 0}), image.pixel(x, row));
-
-    const uint32_t top = job.box_top(), bottom = job.box_bottom();
-    const uint32_t left = job.box_left(), right = job.box_right();
-    const uint32_t rows = bottom - top + 1;
-    const bool supersampling = n > 1;
-    const bool everyPixel = reference || lens;
-    std::atomic<uint32_t> rowsDone{0};
-    const uint32_t progressRows = supersampling && !everyPixel ? 2 * rows : rows;
-    auto rowFinished = [&] {
-        uint32_t done = ++rowsDone;
-        if (options.progress &&
-            (done == progressRows || done % std::max(1u, progressRows / 200) == 0))
-            options.progress(double(done) / progressRows);
-    };
-    tbb::enumerable_thread_specific<RayCounts> counts;
-    tbb::task_arena arena(options.threads > 0 ? static_cast<int>(options.threads)
-                                              : tbb::task_arena::automatic);
-    auto forRows = [&](auto&& body) {
-        arena.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<uint32_t>(top, bottom + 1, 1),
+    // Runs body(row, counts) for every row of the render box, in parallel, and reports
+    // progress.
+    template <class Body> void forRows(Body&& body) {
+        arena_.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<uint32_t>(top_, bottom_ + 1, 1),
                               [&](const auto& range) {
-                                  RayCounts& local = counts.local();
+                                  RayCounts& local = counts_.local();
                                   for (uint32_t row = range.begin(); row != range.end(); ++row) {
                                       body(row, local);
                                       rowFinished();
                                   }
                               });
         });
-    };
+    }
+
+    void rowFinished() {
+        uint32_t done = ++rowsDone_;
+        if (options_.progress &&
+            (done == progressRows_ || done % std::max(1u, progressRows_ / 200) == 0))
+            options_.progress(double(done) / progressRows_);
+    }
 
     // A primary sample: one ray at the render's time, or the average over the shutter's time
     // samples, each with everything (the camera too) where its actors have it then.
-    auto overTime = [&](uint32_t x, uint32_t row, uint32_t s, ScenePose& scratch, RayCounts& local,
-                        auto&& makeRay) -> glm::dvec3 {
-        if (!blur)
+    template <class MakeRay>
+    glm::dvec3 sample(uint32_t x, uint32_t row, uint32_t s, RayCounts& local, MakeRay&& makeRay) {
+        if (!blur_)
             return glm::dvec3(
-                shader.primary(makeRay(staticCamera), {x, row, s}, local, &staticPose));
+                shader_.primary(makeRay(staticCamera_), {x, row, s}, local, &staticPose_));
+        ScenePose& scratch = scratchPoses_.local();
         glm::dvec3 sum(0.0);
-        for (uint32_t k = 0; k < timeSamples; ++k) {
+        for (uint32_t k = 0; k < timeSamples_; ++k) {
             double slot =
-                jitter ? (k + random01(options.seed, x, row, s * 64 + k, 0, SampleUse::Time)) /
-                             timeSamples
-                       : double(k) / (timeSamples - 1);
-            shader.poseAt(timeFrom + slot * (timeTo - timeFrom), scratch);
+                jitter_
+                    ? (k + random01(options_.seed, x, row, s * 64 + k, 0, SampleUse::Time)) /
+                          timeSamples_
+                    : double(k) / (timeSamples_ - 1);
+            shader_.poseAt(timeFrom_ + slot * (timeTo_ - timeFrom_), scratch);
             Camera moved = cameraAt(scratch);
             sum += glm::dvec3(
-                shader.primary(makeRay(moved), {x, row, s * timeSamples + k}, local, &scratch));
+                shader_.primary(makeRay(moved), {x, row, s * timeSamples_ + k}, local, &scratch));
         }
-        return sum / double(timeSamples);
-    };
+        return sum / double(timeSamples_);
+    }
 
-    // First pass: one ray through each pixel's integer coordinate.
-    if (!everyPixel) {
+    // One ray through each pixel's integer coordinate.
+    void firstPass(Image& image) {
         forRows([&](uint32_t row, RayCounts& local) {
-            ScenePose& scratch = scratchPoses.local();
-            for (uint32_t x = left; x <= right; ++x) {
-                double cy = double(job.height()) - 1.0 - row;
-                glm::dvec3 c = overTime(x, row, 0, scratch, local,
-                                        [&](const Camera& c) { return c.ray(x, cy); });
+            double cy = double(job_.height()) - 1.0 - row;
+            for (uint32_t x = left_; x <= right_; ++x) {
+                glm::dvec3 c =
+                    sample(x, row, 0, local, [&](const Camera& c) { return c.ray(x, cy); });
                 toBytes(Color(c), image.pixel(x, row));
             }
         });
     }
 
-    // Which pixels get n×n sub-rays (spec 4.2): the box's first and last rows and columns, and
-    // every pixel whose cross has high contrast together with its four neighbours. The test
-    // reads the first pass only, so the choice does not depend on the order of work.
-    std::vector<uint8_t> marked(size_t{job.width()} * job.height(), 0);
-    auto mark = [&](uint32_t x, uint32_t y) {
-        if (x >= left && x <= right && y >= top && y <= bottom)
-            marked[size_t{y} * job.width() + x] = 1;
-    };
-    if (supersampling) {
-        if (everyPixel) {
-            for (uint32_t y = top; y <= bottom; ++y)
-                for (uint32_t x = left; x <= right; ++x) mark(x, y);
-        } else {
-            const glm::vec3 threshold = toGlm(*job.antialias()->contrast());
-            for (uint32_t y = top; y <= bottom; ++y)
-                for (uint32_t x = left; x <= right; ++x) {
-                    bool edge = y == top || y == bottom || x == left || x == right;
-                    if (edge) {
-                        mark(x, y);
-                    } else if (highContrast(image, x, y, threshold)) {
-                        mark(x, y), mark(x - 1, y), mark(x + 1, y), mark(x, y - 1), mark(x, y + 1);
-                    }
+    // Which pixels get n×n sub-rays (spec 4.2): every one with depth of field or for a
+    // reference; else the box's first and last rows and columns, and every pixel whose cross
+    // has high contrast together with its four neighbours. The test reads the first pass only,
+    // so the choice does not depend on the order of work.
+    std::vector<uint8_t> supersampledPixels(const Image& image) const {
+        std::vector<uint8_t> marked(size_t{job_.width()} * job_.height(), 0);
+        if (n_ <= 1) return marked;
+        auto mark = [&](uint32_t x, uint32_t y) {
+            if (x >= left_ && x <= right_ && y >= top_ && y <= bottom_)
+                marked[size_t{y} * job_.width() + x] = 1;
+        };
+        const glm::vec3 threshold = toGlm(*job_.antialias()->contrast());
+        for (uint32_t y = top_; y <= bottom_; ++y)
+            for (uint32_t x = left_; x <= right_; ++x) {
+                bool edge = y == top_ || y == bottom_ || x == left_ || x == right_;
+                if (everyPixel_ || edge) {
+                    mark(x, y);
+                } else if (highContrast(image, x, y, threshold)) {
+                    mark(x, y), mark(x - 1, y), mark(x + 1, y), mark(x, y - 1), mark(x, y + 1);
                 }
-        }
+            }
+        return marked;
     }
 
-    if (supersampling) {
-        // Sub-rays at the centres of an n×n grid of width W around the pixel, weighted by a
-        // gaussian (σ = 1 pixel) normalised to 1. The original placed them at the cells'
-        // corners while weighting them as if centred; we centre them (docs/compatibility.md).
-        const double width = job.antialias()->filter_width();
+    // Sub-rays at the centres of an n×n grid of width W around each marked pixel, weighted by
+    // a gaussian (σ = 1 pixel) normalised to 1. The original placed them at the cells' corners
+    // while weighting them as if centred; we centre them (docs/compatibility.md).
+    void supersample(Image& image, const std::vector<uint8_t>& marked) {
+        const uint32_t n = n_;
+        const double width = job_.antialias()->filter_width();
         std::vector<double> offsets(n), weights(size_t{n} * n);
         double total = 0.0;
         for (uint32_t i = 0; i < n; ++i) offsets[i] = -width / 2 + (i + 0.5) * width / n;
@@ -199,39 +216,56 @@ Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOption
             }
         for (double& w : weights) w /= total;
         forRows([&](uint32_t row, RayCounts& local) {
-            ScenePose& scratch = scratchPoses.local();
-            for (uint32_t x = left; x <= right; ++x) {
-                if (!marked[size_t{row} * job.width() + x]) continue;
-                glm::dvec3 sum(0.0);
-                double cy = double(job.height()) - 1.0 - row;
+            double cy = double(job_.height()) - 1.0 - row;
+            for (uint32_t x = left_; x <= right_; ++x) {
+                if (!marked[size_t{row} * job_.width() + x]) continue;
                 // Without RANDJIT the seed changes nothing, the lens pairing included.
-                const uint64_t lensKey = pixelKey(jitter ? options.seed : 0, x, row);
+                const uint64_t lensKey = pixelKey(jitter_ ? options_.seed : 0, x, row);
+                glm::dvec3 sum(0.0);
                 for (uint32_t j = 0; j < n; ++j)
                     for (uint32_t i = 0; i < n; ++i) {
                         uint32_t s = j * n + i;
                         double px = x + offsets[i], py = cy + offsets[j];
                         auto makeRay = [&](const Camera& c) {
-                            if (!lens) return c.ray(px, py);
-                            glm::dvec2 l = lensPoint(i, j, n, lensKey, jitter);
-                            return c.lensRay(px, py, l.x, l.y, aperture, cam.focal_distance());
+                            if (!lens_) return c.ray(px, py);
+                            glm::dvec2 l = lensPoint(i, j, n, lensKey, jitter_);
+                            return c.lensRay(px, py, l.x, l.y, aperture_, cam_.focal_distance());
                         };
-                        sum += weights[s] * overTime(x, row, s, scratch, local, makeRay);
+                        sum += weights[s] * sample(x, row, s, local, makeRay);
                     }
                 toBytes(Color(sum), image.pixel(x, row));
             }
         });
     }
 
-    if (options.sampleMap) *options.sampleMap = marked;
-    if (stats) {
-        *stats = RenderStats{};
-        for (const RayCounts& c : counts) stats->rays += c;
-        stats->pixels = uint64_t{rows} * (right - left + 1);
-        stats->supersampled = static_cast<uint64_t>(std::count(marked.begin(), marked.end(), 1));
-        stats->seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-    return image;
+    const RenderOptions& options_;
+    const fb::Job& job_;
+    const fb::Camera& cam_;
+    const Camera camera_;
+    const double timeFrom_, timeTo_;
+    const bool reference_;
+    const uint32_t n_; // sub-rays per axis
+    Shader shader_;
+    const uint32_t top_, bottom_, left_, right_;
+    tbb::task_arena arena_;
+    uint32_t timeSamples_ = 1;
+    bool blur_ = false;
+    ScenePose staticPose_;
+    Camera staticCamera_ = camera_;
+    double aperture_ = 0.0;
+    bool lens_ = false, jitter_ = false, everyPixel_ = false;
+    uint32_t progressRows_ = 1;
+    std::atomic<uint32_t> rowsDone_{0};
+    tbb::enumerable_thread_specific<RayCounts> counts_;
+    tbb::enumerable_thread_specific<ScenePose> scratchPoses_;
+};
+
+} // namespace
+
+Image renderJob(const fb::SceneFile& file, uint32_t jobIndex, const RenderOptions& options,
+                RenderStats* stats) {
+    JobRender render(file, jobIndex, options);
+    return render.render(stats);
 }
 
 } // namespace rs::render

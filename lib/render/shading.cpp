@@ -489,122 +489,126 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
 }
 
 Color Shader::shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const {
-    SurfacePoint sp = geometry_.surfacePoint(ray, hit, path.pose);
-    const glm::vec3 d = ray.direction;
-    const glm::vec3 h = sp.position;
+    HitFrame f;
+    f.point = geometry_.surfacePoint(ray, hit, path.pose);
+    f.self = hit.primitive;
+    f.d = ray.direction;
+    f.h = f.point.position;
     // Surfaces are two-sided: both normals face the incoming ray.
-    glm::vec3 g = sp.geometricNormal, n = sp.shadingNormal;
-    if (glm::dot(d, g) > 0.0f) g = -g;
-    if (glm::dot(d, n) > 0.0f) n = -n;
-    const Material s = materialAt(sp.surface, h, n, path.pose);
-
-    Color c = s.ambient * world_.ambient;
-    float k = -glm::dot(d, n);
-    glm::vec3 r = d + 2.0f * k * n;
+    f.g = f.point.geometricNormal, f.n = f.point.shadingNormal;
+    if (glm::dot(f.d, f.g) > 0.0f) f.g = -f.g;
+    if (glm::dot(f.d, f.n) > 0.0f) f.n = -f.n;
+    f.s = materialAt(f.point.surface, f.h, f.n, path.pose);
+    f.k = -glm::dot(f.d, f.n);
+    f.r = f.d + 2.0f * f.k * f.n;
     // A Phong normal can mirror the ray below the geometric surface; lift it just above.
-    float rg = glm::dot(r, g);
+    float rg = glm::dot(f.r, f.g);
     if (rg < tolerance::kReflectionLift) {
-        k += (tolerance::kReflectionLift - rg) /
-             (2.0f * std::max(glm::dot(n, g), tolerance::kReflectionLift));
-        r = glm::normalize(d + 2.0f * k * n);
+        f.k += (tolerance::kReflectionLift - rg) /
+               (2.0f * std::max(glm::dot(f.n, f.g), tolerance::kReflectionLift));
+        f.r = glm::normalize(f.d + 2.0f * f.k * f.n);
     }
-    const float offset = spawnOffset(sp);
+    f.offset = spawnOffset(f.point);
 
-    for (uint32_t lightIndex = 0; lightIndex < lights_.size(); ++lightIndex) {
-        const Light light = lightAt(lights_[lightIndex], path.pose);
-        glm::vec3 fromLight = h - light.position;
-        float dist = glm::length(fromLight);
-        if (!(dist > 0.0f)) continue;
-        glm::vec3 t = fromLight / dist;
-        glm::vec3 ld = light.kind == fb::LightKind::Directional ? light.direction : t;
-        Color lc = light.color;
-        if (light.kind == fb::LightKind::Spot) {
-            float cosine = glm::dot(t, light.spotAxis);
-            if (cosine < light.cosAngle) continue;
-            if (light.falloffRadius < 1.0f) {
-                if (light.cosAngle >= 1.0f) continue;
-                // 0 on the axis, 1 at the cone's edge, in cosine space as the original.
-                float edge = (1.0f - cosine) / (1.0f - light.cosAngle);
-                if (edge > light.falloffRadius) {
-                    float sm = (edge - 1.0f) / (light.falloffRadius - 1.0f);
-                    lc *= sm * sm * (3.0f - 2.0f * sm);
-                }
-            }
-        } else if (light.kind == fb::LightKind::Directional) {
-            if (glm::dot(t, light.direction) <= 0.0f) continue;
-        }
-        // A light behind the surface adds nothing unless the surface is translucent: it needs
-        // no shadow rays.
-        float cosine = s.bright ? 1.0f : -glm::dot(ld, n);
-        if (!(cosine > 0.0f) && !(s.transluc > kZero)) continue;
-        bool shadowed = light.shadow && !quick_ && !s.bright;
-        lc = lightReaching(light, lightIndex, h, g, t, lc, shadowed, offset, hit.primitive, path,
-                           counts);
-        if (!anyAbove(lc, kZero)) continue;
-
-        if (cosine > 0.0f) {
-            c += cosine * lc * s.diffuse;
-            if (s.refexp > kZero) {
-                float sc = -glm::dot(r, ld);
-                if (sc > kZero) c += std::pow(sc, s.refexp) * lc * s.specular;
-            }
-        } else if (s.transluc > kZero) {
-            // Light from behind shows through. The original multiplied the whole colour
-            // gathered so far by TRANSLUC; we scale this light's share (docs/compatibility.md).
-            Color through = -cosine * lc * s.difftrans;
-            if (s.transexp > kZero) {
-                float sc = glm::dot(r, ld);
-                if (sc > kZero) through += std::pow(sc, s.transexp) * lc * s.spectrans;
-            }
-            c += s.transluc * through;
-        }
-    }
-
+    Color c = f.s.ambient * world_.ambient;
+    for (uint32_t lightIndex = 0; lightIndex < lights_.size(); ++lightIndex)
+        direct(f, lightIndex, path, counts, c);
     if (quick_) {
-        if (anyAbove(s.reflect, kZero)) c += s.reflect * fogMiss(Ray{h, r}, environment(r));
+        if (anyAbove(f.s.reflect, kZero))
+            c += f.s.reflect * fogMiss(Ray{f.h, f.r}, environment(f.r));
         return c;
     }
     if (path.depth >= kMaxDepth) return c;
+    if (anyAbove(f.s.transpar, kZero)) c = refracted(f, c, path, counts);
+    if (anyAbove(f.s.reflect, kZero)) c += reflected(f, path, counts);
+    return c;
+}
 
-    if (anyAbove(s.transpar, kZero)) {
-        Color next = s.transpar * path.contribution;
-        if (anyAbove(next, kContributionCutoff)) {
-            // Whether the ray is inside follows the path (it flips at every refraction), so
-            // an open slab of two planes refracts in and out like a closed solid.
-            float eta = path.inside ? s.refrindex : 1.0f / s.refrindex;
-            float c2 = 1.0f - eta * eta * (1.0f - k * k);
-            // Total internal reflection: the original adds nothing from this branch.
-            if (c2 >= 0.0f) {
-                glm::vec3 dir = glm::normalize(eta * d + (eta * k - std::sqrt(c2)) * n);
-                glm::vec3 side = glm::dot(dir, g) >= 0.0f ? g : -g;
-                Ray refracted{h + offset * side, dir};
-                ++counts.refracted;
-                float lambda;
-                Color ct = trace(refracted,
-                                 Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
-                                 PrimitiveId{}, RayKind::Refracted, counts, &lambda);
-                if (lambda < kInfinity && s.foglen > kZero) {
-                    float f = std::pow(0.5f, lambda / s.foglen);
-                    ct = f * ct + (1.0f - f) * s.transpar;
-                } else {
-                    ct *= s.transpar;
-                }
-                c = c * (Color(1.0f) - s.transpar) + ct;
+void Shader::direct(const HitFrame& f, uint32_t lightIndex, const Path& path, RayCounts& counts,
+                    Color& c) const {
+    const Material& s = f.s;
+    const Light light = lightAt(lights_[lightIndex], path.pose);
+    glm::vec3 fromLight = f.h - light.position;
+    float dist = glm::length(fromLight);
+    if (!(dist > 0.0f)) return;
+    glm::vec3 t = fromLight / dist;
+    glm::vec3 ld = light.kind == fb::LightKind::Directional ? light.direction : t;
+    Color lc = light.color;
+    if (light.kind == fb::LightKind::Spot) {
+        float cosine = glm::dot(t, light.spotAxis);
+        if (cosine < light.cosAngle) return;
+        if (light.falloffRadius < 1.0f) {
+            if (light.cosAngle >= 1.0f) return;
+            // 0 on the axis, 1 at the cone's edge, in cosine space as the original.
+            float edge = (1.0f - cosine) / (1.0f - light.cosAngle);
+            if (edge > light.falloffRadius) {
+                float sm = (edge - 1.0f) / (light.falloffRadius - 1.0f);
+                lc *= sm * sm * (3.0f - 2.0f * sm);
             }
         }
+    } else if (light.kind == fb::LightKind::Directional) {
+        if (glm::dot(t, light.direction) <= 0.0f) return;
     }
-
-    if (anyAbove(s.reflect, kZero)) {
-        Color next = s.reflect * path.contribution;
-        if (anyAbove(next, kContributionCutoff)) {
-            ++counts.reflected;
-            Ray reflected{h + offset * g, r};
-            c += s.reflect * trace(reflected,
-                                   Path{path.depth + 1, next, path.inside, path.pixel, path.pose},
-                                   hit.primitive, RayKind::Reflected, counts, nullptr);
+    // A light behind the surface adds nothing unless the surface is translucent: it needs no
+    // shadow rays.
+    float cosine = s.bright ? 1.0f : -glm::dot(ld, f.n);
+    if (!(cosine > 0.0f) && !(s.transluc > kZero)) return;
+    bool shadowed = light.shadow && !quick_ && !s.bright;
+    lc = lightReaching(light, lightIndex, f.h, f.g, t, lc, shadowed, f.offset, f.self, path,
+                       counts);
+    if (!anyAbove(lc, kZero)) return;
+    // Added to c term by term, in the order RayStorm adds them (the sums round alike).
+    if (cosine > 0.0f) {
+        c += cosine * lc * s.diffuse;
+        if (s.refexp > kZero) {
+            float sc = -glm::dot(f.r, ld);
+            if (sc > kZero) c += std::pow(sc, s.refexp) * lc * s.specular;
         }
+        return;
     }
-    return c;
+    // Light from behind shows through. The original multiplied the whole colour gathered so far
+    // by TRANSLUC; we scale this light's share (docs/compatibility.md).
+    Color through = -cosine * lc * s.difftrans;
+    if (s.transexp > kZero) {
+        float sc = glm::dot(f.r, ld);
+        if (sc > kZero) through += std::pow(sc, s.transexp) * lc * s.spectrans;
+    }
+    c += s.transluc * through;
+}
+
+Color Shader::refracted(const HitFrame& f, Color c, const Path& path, RayCounts& counts) const {
+    const Material& s = f.s;
+    Color next = s.transpar * path.contribution;
+    if (!anyAbove(next, kContributionCutoff)) return c;
+    // Whether the ray is inside follows the path (it flips at every refraction), so an open slab
+    // of two planes refracts in and out like a closed solid.
+    float eta = path.inside ? s.refrindex : 1.0f / s.refrindex;
+    float c2 = 1.0f - eta * eta * (1.0f - f.k * f.k);
+    // Total internal reflection: the original adds nothing from this branch.
+    if (c2 < 0.0f) return c;
+    glm::vec3 dir = glm::normalize(eta * f.d + (eta * f.k - std::sqrt(c2)) * f.n);
+    glm::vec3 side = glm::dot(dir, f.g) >= 0.0f ? f.g : -f.g;
+    Ray ray{f.h + f.offset * side, dir};
+    ++counts.refracted;
+    float lambda;
+    Color ct = trace(ray, Path{path.depth + 1, next, !path.inside, path.pixel, path.pose},
+                     PrimitiveId{}, RayKind::Refracted, counts, &lambda);
+    if (lambda < kInfinity && s.foglen > kZero) {
+        float fog = std::pow(0.5f, lambda / s.foglen);
+        ct = fog * ct + (1.0f - fog) * s.transpar;
+    } else {
+        ct *= s.transpar;
+    }
+    return c * (Color(1.0f) - s.transpar) + ct;
+}
+
+Color Shader::reflected(const HitFrame& f, const Path& path, RayCounts& counts) const {
+    Color next = f.s.reflect * path.contribution;
+    if (!anyAbove(next, kContributionCutoff)) return Color(0.0f);
+    ++counts.reflected;
+    Ray ray{f.h + f.offset * f.g, f.r};
+    return f.s.reflect * trace(ray, Path{path.depth + 1, next, path.inside, path.pixel, path.pose},
+                               f.self, RayKind::Reflected, counts, nullptr);
 }
 
 void toBytes(const Color& color, uint8_t out[3]) {

@@ -141,9 +141,29 @@ class Shader {
         const ScenePose* pose;
     };
 
+    // What shading knows at a hit: the point, both normals facing the ray, the material there,
+    // the mirrored direction r (k = −d·n) and how far secondary rays start off the surface.
+    struct HitFrame {
+        SurfacePoint point;
+        PrimitiveId self;
+        glm::vec3 d, h, g, n, r;
+        float k, offset;
+        Material s;
+    };
+
     Color trace(const Ray& ray, const Path& path, PrimitiveId exclude, RayKind kind,
                 RayCounts& counts, float* distance) const;
+    // The colour at a hit: ambient, then direct light from every light, then refraction, then
+    // reflection, as RayStorm adds them.
     Color shade(const Ray& ray, const Hit& hit, const Path& path, RayCounts& counts) const;
+    // Adds one light's diffuse and Phong share (or translucency from behind), shadows
+    // included, to c.
+    void direct(const HitFrame& f, uint32_t lightIndex, const Path& path, RayCounts& counts,
+                Color& c) const;
+    // The colour so far, mixed with what a refracted ray brings (filtered, or fogged inside).
+    Color refracted(const HitFrame& f, Color c, const Path& path, RayCounts& counts) const;
+    // What a reflected ray brings, scaled by REFLECT.
+    Color reflected(const HitFrame& f, const Path& path, RayCounts& counts) const;
     // The surface's attributes at a point, with its brushes and textures applied; they may
     // also bend the shading normal.
     Material materialAt(uint32_t surface, const glm::vec3& point, glm::vec3& normal,
