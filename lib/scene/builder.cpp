@@ -1,9 +1,9 @@
 #include "scene/builder.h"
-#include "math/tolerances.h"
 
 #include "base/error_codes.h"
 #include "image/image.h"
 #include "import/import.h"
+#include "math/tolerances.h"
 #include "scene/search.h"
 #include "script/readargs.h"
 
@@ -414,16 +414,21 @@ struct CommandTable {
 
     static Reply unsupported(const std::string& what) { fail(what + " are not supported yet"); }
 
-    static std::vector<B::Handler> make() {
-        std::vector<B::Handler> t;
-        auto add = [&](const char* name, const char* templ, auto fn) {
-            t.push_back({name, templ, fn, parseTemplate(templ)});
-        };
-        auto notYet = [&](const char* name, const char* templ, const char* what) {
-            add(name, templ,
-                [w = std::string(what)](B&, const C&) -> Reply { return unsupported(w); });
-        };
+    // What make() adds commands with: add(name, template, handler), and notYet for a command
+    // that is recognised but not built (a located error).
+    struct Adder {
+        std::vector<B::Handler>& table;
+        template <class Fn> void operator()(const char* name, const char* templ, Fn fn) {
+            table.push_back({name, templ, fn, parseTemplate(templ)});
+        }
+        void notYet(const char* name, const char* templ, const char* what) {
+            (*this)(name, templ,
+                    [w = std::string(what)](B&, const C&) -> Reply { return unsupported(w); });
+        }
+    };
 
+    // Commands for the picture and how it is made: screen, camera, world, sampling.
+    static void addPictureCommands(Adder& add) {
         add("SETSCREEN", "RESX/N/A,RESY/N/A,COLORS/N", [](B& b, const C& c) -> Reply {
             int64_t x = c.integer("RESX", 0), y = c.integer("RESY", 0);
             constexpr int64_t kMax = 32768;
@@ -506,6 +511,10 @@ struct CommandTable {
             b.settings_.adaptiveSoftShadow = c.flag("ADAPTIVE");
             return {};
         });
+    }
+
+    // Commands for jobs and their outputs, search paths and the session.
+    static void addJobCommands(Adder& add) {
         add("STARTRENDER",
             "QUICK/S,DEPTH/N,FROM,TO,LEFT/N,TOP/N,RIGHT/N,BOTTOM/N,MINOBJECTS/N,HYPERSTEP",
             [](B& b, const C& c) -> Reply {
@@ -597,7 +606,10 @@ struct CommandTable {
             return Reply{0, "", true};
         });
         add("WINTOFRONT", "", [](B&, const C&) -> Reply { return {}; });
+    }
 
+    // Commands for lights (and the lens effects still to come).
+    static void addLightCommands(Adder& add) {
         add("POINTLIGHT",
             "POS/A,COLOR,SIZE,SHADOW/S,ACTOR,FALLOFF,NOSTAR/S,NOFLARES/S,SHADOWMAP/S,SHADOWMAPSIZE/"
             "N",
@@ -645,12 +657,15 @@ struct CommandTable {
                 b.sceneChanged_ = true;
                 return {};
             });
-        notYet("FLARE", "POS/A,RADIUS/A,COLOR,TYPE,FUNCTION,EDGES/N,TILT", "lens flares");
-        notYet("STAR",
-               "SPIKES/N,RADIUS,HALORADIUS,INNERHALORADIUS,RANGE,RANDOM_SEED/N,TILT,COLOR,"
-               "RINGCOLOR,NOISE,BRIGHTNESS",
-               "light stars");
+        add.notYet("FLARE", "POS/A,RADIUS/A,COLOR,TYPE,FUNCTION,EDGES/N,TILT", "lens flares");
+        add.notYet("STAR",
+                   "SPIKES/N,RADIUS,HALORADIUS,INNERHALORADIUS,RANGE,RANDOM_SEED/N,TILT,COLOR,"
+                   "RINGCOLOR,NOISE,BRIGHTNESS",
+                   "light stars");
+    }
 
+    // Commands for surfaces, their attributes, textures and brushes.
+    static void addSurfaceCommands(Adder& add) {
         add("NEWSURFACE", "NAME/A,BRIGHT/S", [](B& b, const C& c) -> Reply {
             Surface s;
             s.name = c.text("NAME");
@@ -723,7 +738,7 @@ struct CommandTable {
                 currentSurface(b).textures.push_back(t);
                 return {};
             });
-        notYet("HYPERTEXTURE", "TYPE/A,POS,ALIGN,SIZE,P1,P2,P3,ACTOR", "hypertextures");
+        add.notYet("HYPERTEXTURE", "TYPE/A,POS,ALIGN,SIZE,P1,P2,P3,ACTOR", "hypertextures");
         add("BRUSH", "NAME/A,TYPE/A,WRAP/A,POS/A,ALIGN/A,SIZE/A,REPEAT/S,MIRROR/S,SOFT/S,ACTOR",
             [](B& b, const C& c) -> Reply {
                 currentSurface(b);
@@ -752,7 +767,10 @@ struct CommandTable {
                 currentSurface(b).brushes.push_back(brush);
                 return {};
             });
+    }
 
+    // Commands for objects: primitives and object files.
+    static void addObjectCommands(Adder& add) {
         add("SPHERE", "SURF/A,POS/A,RADIUS/A,ACTOR,FUZZY,INVERTED/S",
             [](B& b, const C& c) -> Reply {
                 Sphere s;
@@ -814,19 +832,23 @@ struct CommandTable {
             b.sceneChanged_ = true;
             return {};
         });
-        notYet("BOX", "SURF/A,POS/A,LOWBOUNDS,HIGHBOUNDS,ALIGN,ACTOR,INVERTED/S", "boxes");
-        notYet("CYLINDER", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
-               "cylinders");
-        notYet("CONE", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENBOTTOM/S", "cones");
-        notYet(
+        add.notYet("BOX", "SURF/A,POS/A,LOWBOUNDS,HIGHBOUNDS,ALIGN,ACTOR,INVERTED/S", "boxes");
+        add.notYet("CYLINDER", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
+                   "cylinders");
+        add.notYet("CONE", "SURF/A,POS,SIZE,ALIGN,ACTOR,INVERTED/S,OPENBOTTOM/S", "cones");
+        add.notYet(
             "SOR",
             "SURF/A,POINTS/M/A,POS,SIZE,ALIGN,ACTOR,ACCURATE/S,INVERTED/S,OPENTOP/S,OPENBOTTOM/S",
             "surfaces of revolution");
-        notYet("CSG", "OPERATOR,INVERTED/S", "constructive solid geometry");
+        add.notYet("CSG", "OPERATOR,INVERTED/S", "constructive solid geometry");
         add("LOADOBJ", "NAME/A,POS,ALIGN,SCALE,ACTOR,SURFACE", [](B& b, const C& c) -> Reply {
             loadObject(b, c);
             return {};
         });
+    }
+
+    // Commands for actors and their keyframes.
+    static void addActorCommands(Adder& add) {
         add("NEWACTOR", "NAME/A,POS,ALIGN,SIZE", [](B& b, const C& c) -> Reply {
             Actor a;
             a.name = c.text("NAME");
@@ -846,6 +868,17 @@ struct CommandTable {
             [](B& b, const C& c) { return keyframe(b, c, &Actor::alignment, "ALIGN"); });
         add("SIZE", "FROM/A,TO/A,SIZE/A,TYPE",
             [](B& b, const C& c) { return keyframe(b, c, &Actor::size, "SIZE"); });
+    }
+
+    static std::vector<B::Handler> make() {
+        std::vector<B::Handler> t;
+        Adder add{t};
+        addPictureCommands(add);
+        addJobCommands(add);
+        addLightCommands(add);
+        addSurfaceCommands(add);
+        addObjectCommands(add);
+        addActorCommands(add);
         return t;
     }
 
