@@ -1,5 +1,7 @@
 #include "pov_scene.h"
 
+#include "schema/encoding.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +20,30 @@ std::string num(double v) {
 
 std::string vec(const fb::Vec3& v) {
     return "<" + num(v.x()) + "," + num(v.y()) + "," + num(v.z()) + ">";
+}
+
+// Camera vectors in double precision, so that half a pixel is not lost to float rounding.
+struct Dir {
+    double x, y, z;
+    Dir operator+(const Dir& o) const { return {x + o.x, y + o.y, z + o.z}; }
+    Dir operator-(const Dir& o) const { return {x - o.x, y - o.y, z - o.z}; }
+    Dir operator*(double k) const { return {x * k, y * k, z * k}; }
+};
+
+Dir dir(const fb::Vec3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+Dir cross(const Dir& a, const Dir& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+Dir normalized(const Dir& v) {
+    return v * (1.0 / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z));
+}
+
+std::string vec(const Dir& v) {
+    return "<" + num(v.x) + "," + num(v.y) + "," + num(v.z) + ">";
 }
 
 double largest(const fb::Vec3& v) {
@@ -99,27 +125,32 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex,
          vec(*world.ambient()) + " }\n";
     s += "background { rgb " + vec(*world.background()) + " }\n";
 
-    // Both are left-handed with +y up; RayStorm's FX and FY are the full angles, which the
-    // lengths of POV-Ray's right and up vectors over a unit direction express.
-    double right = 2.0 * std::tan(cam.fov_x() * M_PI / 360.0);
-    double up = 2.0 * std::tan(cam.fov_y() * M_PI / 360.0);
-    s += "camera { perspective location " + vec(*cam.position()) + " direction <0,0,1> right <" +
-         num(right) + ",0,0> up <0," + num(up) + ",0> sky " + vec(*cam.viewup()) + " look_at " +
-         vec(*cam.viewpoint());
+    // Both are left-handed with +y up. RayStorm's FX and FY are the full angles, so over a unit
+    // forward vector the picture spans right and up vectors 2·tan(FOV/2) long, built from VIEWUP
+    // as lib/render/camera.cpp builds them. RayStorm samples a pixel at its integer coordinate,
+    // POV-Ray at its centre: the direction moves half a pixel left and down so that both trace
+    // the same rays (the references of scenes/simple.ray went from 33.5 to 39.7 dB PSNR apart).
+    const Dir eye = dir(*cam.position());
+    const Dir forward = normalized(dir(*cam.viewpoint()) - eye);
+    const Dir right = normalized(cross(dir(*cam.viewup()), forward)) *
+                      (2.0 * std::tan(cam.fov_x() * M_PI / 360.0));
+    const Dir up = normalized(cross(forward, right)) * (2.0 * std::tan(cam.fov_y() * M_PI / 360.0));
+    const Dir direction = forward - right * (0.5 / job.width()) - up * (0.5 / job.height());
+    s += "camera { perspective location " + vec(eye) + " direction " + vec(direction) + " right " +
+         vec(right) + " up " + vec(up);
     if (cam.aperture() > 0.0f && job.antialias()->samples() > 1 && sampling.blurSamples > 0) {
-        // POV-Ray calls its aperture values arbitrary. 4·APERTURE gave the picture closest to
-        // ours on scenes/dof.ray without its texture (luma PSNR 34.5 dB against 29.3 dB at
-        // 1·APERTURE and 33.6 dB at 6·APERTURE). RayStorm focuses on a sphere of radius
-        // FOCALDIST, POV-Ray on a plane through the point at that distance straight ahead.
-        fb::Vec3 p = *cam.position(), v = *cam.viewpoint();
-        double dx = v.x() - p.x(), dy = v.y() - p.y(), dz = v.z() - p.z();
-        double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-        double f = cam.focal_distance() / len;
-        s += " aperture " + num(4.0 * cam.aperture()) + " blur_samples " +
-             std::to_string(sampling.blurSamples) + " focal_point <" + num(p.x() + f * dx) + "," +
-             num(p.y() + f * dy) + "," + num(p.z() + f * dz) + "> confidence 0.99 variance 0";
-        notes.insert("focal blur: POV-Ray's focal plane for RayStorm's focal sphere, its aperture "
-                     "calibrated once");
+        // POV-Ray's lens is a disk of radius aperture/4 (the samples fill a disk of radius 1/2,
+        // scaled by aperture/2); RayStorm's a square of half-side APERTURE. A disk of radius
+        // √(4/3)·APERTURE spreads its points as far along each axis (the same mean square),
+        // and so blurs an edge as wide: on scenes/dof.ray without its texture, 36.2 dB PSNR from
+        // our reference against 35.9 dB at 4·APERTURE and 34.6 dB at 6·APERTURE. RayStorm
+        // focuses on a sphere of radius FOCALDIST, POV-Ray on the plane through the point at
+        // that distance straight ahead.
+        const Dir focus = eye + forward * double(cam.focal_distance());
+        s += " aperture " + num(4.0 * std::sqrt(4.0 / 3.0) * cam.aperture()) + " blur_samples " +
+             std::to_string(sampling.blurSamples) + " focal_point " + vec(focus) +
+             " confidence 0.99 variance 0";
+        notes.insert("focal blur: POV-Ray's focal plane for RayStorm's focal sphere");
     }
     s += " }\n";
 
@@ -149,10 +180,14 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex,
             s += " parallel point_at " + vec(*l->position()) + "+" + vec(*l->direction());
         }
         if (l->size() > 0.0f && l->shadow() && sampling.areaSide > 1) {
-            // RayStorm samples a square of side 2·SIZE facing the shaded point; a circular,
-            // oriented POV-Ray area light of the same width is the nearest it has.
+            // RayStorm samples a disk of radius SIZE facing the shaded point, as a circular,
+            // oriented POV-Ray area light does. POV-Ray spreads its n points from one end of an
+            // axis to the other and jitters each by half a cell, so they reach n/(n−1) of half
+            // the axis: axes of 2·SIZE·(n−1)/n cover radius SIZE (on scenes/softshadow.ray a 4×4
+            // light came from 39.1 to 40.1 dB PSNR from our reference, as close as 12×12 is).
+            const double side = sampling.areaSide;
             std::string n = std::to_string(sampling.areaSide);
-            std::string w = num(2.0 * l->size());
+            std::string w = num(2.0 * l->size() * (side - 1.0) / side);
             s += " area_light <" + w + ",0,0>, <0,0," + w + ">, " + n + ", " + n +
                  (sampling.adaptiveArea ? " adaptive 1" : "") + " jitter circular orient";
         }
@@ -194,8 +229,8 @@ Expected<PovScene> povScene(const fb::SceneFile& file, uint32_t jobIndex,
         const auto& v = *g->vertices();
         const bool normals = g->normals() && g->normals()->size() == v.size();
         for (const fb::Triangle* t : *g->triangles()) {
-            uint32_t surface = t->surface_flags() & 0x7FFFFFFFu;
-            bool phong = (t->surface_flags() & 0x80000000u) && normals;
+            uint32_t surface = fb::triangleSurface(t->surface_flags());
+            bool phong = fb::triangleSmooth(t->surface_flags()) && normals;
             std::string& m = meshes[surface];
             if (phong) {
                 const auto& n = *g->normals();
