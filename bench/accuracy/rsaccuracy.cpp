@@ -1,5 +1,6 @@
 // rsaccuracy: speed against accuracy (tools/accuracy runs it). For each scene it renders a
-// converged reference, then every ANTIALIAS 1..n × DISTRIB SOFTSHADOW 1..n setting, timing
+// converged reference, then every ANTIALIAS 1..n × DISTRIB SOFTSHADOW 1..n setting, on the fixed
+// grid and, where the scene has area lights, in the adaptive mode (DISTRIB ... ADAPTIVE), timing
 // each render and measuring its error against the reference; then the same scene translated
 // for POV-Ray 3.7 with its adaptive antialiasing, adaptive area lights and focal blur, against
 // POV-Ray's own converged reference. It writes the measurements as CSV, one chart per scene
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -51,7 +53,9 @@ struct Options {
     uint32_t povReferenceArea = 12; // full jittered area_light grid per axis
     uint32_t povReferenceBlur = 1024;
     uint32_t povMaxDepth = 4; // +AM2 +R0..4
+    bool adaptive = true;     // measure DISTRIB ... ADAPTIVE beside the grid on area-light scenes
     bool quiet = false;
+    std::string revision; // the code measured, as the page names it (tools/accuracy: git)
 };
 
 // One render: the two sampling settings, its time and its error against the reference.
@@ -60,21 +64,32 @@ struct Measurement {
     uint32_t second = 1; // ours: DISTRIB SOFTSHADOW; POV-Ray: area light grid per axis
     double seconds = 0.0;
     ImageDifference error;
+    uint64_t shadowRays = 0; // ours: shadow ray segments traced (the same in every timed run)
+    double fromGrid = NAN;   // adaptive: RMSE against the grid's picture at the same setting
 };
 
+// rsrun on the fixed grid, rsrun in the adaptive area-light mode, POV-Ray.
+enum class Kind { Grid, Adaptive, Pov };
+
 struct Family {
-    std::string renderer; // "rsrun" or "povray"
+    Kind kind = Kind::Grid;
     std::vector<Measurement> runs;
     double referenceSeconds = 0.0;
     std::string referenceDescription;
 };
 
+const char* csvName(Kind k) {
+    return k == Kind::Grid ? "rsrun" : k == Kind::Adaptive ? "rsrun-adaptive" : "povray";
+}
+
 struct SceneResult {
     std::string name;
     uint32_t width = 0, height = 0;
     uint32_t jobAntialias = 1, jobSoftShadow = 1;
+    bool jobAdaptive = false;
     bool areaLights = false, depthOfField = false;
     Family ours;
+    std::optional<Family> adaptive; // only where the scene has area lights
     std::optional<Family> pov;
     std::string povSkipped; // why there is no POV-Ray family
     std::vector<std::string> povApproximations;
@@ -161,6 +176,7 @@ class Runner {
         r.height = job.height();
         r.jobAntialias = job.antialias()->samples();
         r.jobSoftShadow = job.distrib_softshadow();
+        r.jobAdaptive = job.softshadow_adaptive();
         r.areaLights = hasAreaLights(scene);
         r.depthOfField = job.camera()->aperture() > 0.0f;
 
@@ -173,34 +189,32 @@ class Runner {
         Image reference = render::renderJob(scene.file.root(), 0, options, &stats);
         progress.step();
         writeOrDie(dir + "/reference.png", reference);
-        r.ours.renderer = "rsrun";
+        r.ours.kind = Kind::Grid;
         r.ours.referenceSeconds = stats.seconds;
         r.ours.referenceDescription = "rsrun --reference " + std::to_string(o_.referenceSide) +
                                       " (" + std::to_string(o_.referenceSide * o_.referenceSide) +
                                       " jittered samples in every pixel, each with its own point "
                                       "on the lens and on every light)";
+        if (adaptiveMeasured(scene)) {
+            r.adaptive = Family{};
+            r.adaptive->kind = Kind::Adaptive;
+        }
 
         uint32_t distribMax = r.areaLights ? o_.maxSamples : 1;
         for (uint32_t a = 1; a <= o_.maxSamples; ++a)
             for (uint32_t d = 1; d <= distribMax; ++d) {
-                render::RenderOptions o;
-                o.threads = o_.threads;
-                o.antialias = a;
-                o.softShadow = d;
-                Measurement m{a, d, INFINITY, {}};
-                Image picture;
-                double spent = 0.0;
-                for (uint32_t k = 0; k < o_.repeat || (spent < kMinTimedSeconds && k < kMaxRepeats);
-                     ++k) {
-                    render::RenderStats s;
-                    picture = render::renderJob(scene.file.root(), 0, o, &s);
-                    m.seconds = std::min(m.seconds, s.seconds);
-                    spent += s.seconds;
+                std::vector<Image> pictures;
+                std::vector<Measurement> m =
+                    timeOurs(scene, a, d, r.adaptive.has_value(), reference, pictures);
+                r.ours.runs.push_back(m[0]);
+                bool last = a == o_.maxSamples && d == distribMax;
+                if (last) writeOrDie(dir + "/best.png", pictures[0]);
+                if (r.adaptive) {
+                    m[1].fromGrid = mustCompare(pictures[1], pictures[0]).rmse;
+                    r.adaptive->runs.push_back(m[1]);
+                    if (last) writeOrDie(dir + "/best-adaptive.png", pictures[1]);
                 }
-                m.error = mustCompare(picture, reference);
-                if (a == o_.maxSamples && d == distribMax) writeOrDie(dir + "/best.png", picture);
-                r.ours.runs.push_back(m);
-                progress.step();
+                for (size_t i = 0; i < m.size(); ++i) progress.step();
             }
 
         if (o_.povray) measurePov(scene, r, reference, dir, progress);
@@ -210,7 +224,7 @@ class Runner {
     // How many renders measure() does for this scene, for the progress line.
     size_t renders(const Scene& scene) const {
         size_t distrib = hasAreaLights(scene) ? o_.maxSamples : 1;
-        size_t n = 1 + o_.maxSamples * distrib;
+        size_t n = 1 + o_.maxSamples * distrib * (adaptiveMeasured(scene) ? 2 : 1);
         if (o_.povray)
             n += 1 + povFirstValues(scene).size() * (hasAreaLights(scene) ? o_.maxSamples : 1);
         return n;
@@ -218,6 +232,37 @@ class Runner {
 
   private:
     const Options& o_;
+
+    bool adaptiveMeasured(const Scene& s) const { return o_.adaptive && hasAreaLights(s); }
+
+    // One of our settings on the fixed grid and, with `adaptive`, in the adaptive area-light
+    // mode, each timed as often as Options::repeat asks (the fastest run counts), the two
+    // taking turns so that a change in the machine's load moves both alike. Each comes with its
+    // error against the reference; `pictures` receives the renders in the same order.
+    std::vector<Measurement> timeOurs(const Scene& scene, uint32_t antialias, uint32_t softShadow,
+                                      bool adaptive, const Image& reference,
+                                      std::vector<Image>& pictures) {
+        const size_t modes = adaptive ? 2 : 1;
+        std::vector<Measurement> m(modes, {antialias, softShadow, INFINITY, {}, 0, NAN});
+        pictures.assign(modes, {});
+        double spent = 0.0;
+        for (uint32_t k = 0; k < o_.repeat || (spent < kMinTimedSeconds && k < kMaxRepeats); ++k)
+            for (size_t i = 0; i < modes; ++i) {
+                render::RenderOptions o;
+                o.threads = o_.threads;
+                o.antialias = antialias;
+                o.softShadow = softShadow;
+                // Said either way, so that a script's own DISTRIB ... ADAPTIVE does not decide.
+                o.adaptiveSoftShadow = i == 1;
+                render::RenderStats s;
+                pictures[i] = render::renderJob(scene.file.root(), 0, o, &s);
+                m[i].seconds = std::min(m[i].seconds, s.seconds);
+                m[i].shadowRays = s.rays.shadow;
+                if (i == 0) spent += s.seconds;
+            }
+        for (size_t i = 0; i < modes; ++i) m[i].error = mustCompare(pictures[i], reference);
+        return m;
+    }
 
     void writeOrDie(const std::string& path, const Image& image) {
         auto written = writeImage(path, image, ImageFormat::Png);
@@ -294,7 +339,7 @@ class Runner {
         r.povApproximations = probe->approximations;
         bool blur = dof(scene);
         Family f;
-        f.renderer = "povray";
+        f.kind = Kind::Pov;
 
         PovSampling refSampling{o_.povReferenceArea, false, o_.povReferenceBlur};
         std::vector<std::string> refAa{"+AM1", "+A0.0", "+R" + std::to_string(o_.povReferenceDepth),
@@ -321,7 +366,8 @@ class Runner {
                 std::vector<std::string> aa{"-A"};
                 if (!blur && first > 0) aa = {"+AM2", "+A0.1", "+R" + std::to_string(first)};
                 PovRun p = runPov(scene, dir, "pov", sampling, aa, true);
-                f.runs.push_back({first, area, p.seconds, mustCompare(p.picture, ref.picture)});
+                f.runs.push_back(
+                    {first, area, p.seconds, mustCompare(p.picture, ref.picture), 0, NAN});
                 progress.step();
             }
         r.pov = std::move(f);
@@ -334,78 +380,155 @@ std::string g3(double v) {
     return buf;
 }
 
+std::string percent(double fraction) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * fraction);
+    return buf;
+}
+
+// The families of a scene in the order the page and the chart show them.
+std::vector<const Family*> families(const SceneResult& r) {
+    std::vector<const Family*> v{&r.ours};
+    if (r.adaptive) v.push_back(&*r.adaptive);
+    if (r.pov) v.push_back(&*r.pov);
+    return v;
+}
+
 void writeCsv(const std::string& path, const std::vector<SceneResult>& results) {
-    std::string csv = "scene,renderer,first,second,seconds,rmse,psnr,max_error\n";
+    std::string csv =
+        "scene,renderer,first,second,seconds,rmse,psnr,max_error,shadow_rays,rmse_from_grid\n";
     for (const SceneResult& r : results)
-        for (const Family* f : {&r.ours, r.pov ? &*r.pov : nullptr}) {
-            if (!f) continue;
+        for (const Family* f : families(r))
             for (const Measurement& m : f->runs)
-                csv += r.name + "," + f->renderer + "," + std::to_string(m.first) + "," +
+                csv += r.name + "," + csvName(f->kind) + "," + std::to_string(m.first) + "," +
                        std::to_string(m.second) + "," + g3(m.seconds) + "," + g3(m.error.rmse) +
-                       "," + g3(m.error.psnr) + "," + std::to_string(m.error.maxError) + "\n";
-        }
+                       "," + g3(m.error.psnr) + "," + std::to_string(m.error.maxError) + "," +
+                       (f->kind == Kind::Pov ? std::string() : std::to_string(m.shadowRays)) + "," +
+                       (std::isnan(m.fromGrid) ? std::string() : g3(m.fromGrid)) + "\n";
     mustWrite(path, csv);
 }
 
-// The chart: render time against RMSE, log-log; for us one curve per ANTIALIAS through
-// DISTRIB 1..n (or one curve through ANTIALIAS 1..n when the scene has no area light), for
-// POV-Ray one curve per antialiasing depth (or blur) through its area grids.
-void writeChart(const SceneResult& r, const std::string& dataPath, const std::string& scriptPath,
+// The settings no other setting of the family beats on both time and error, fastest first:
+// what a user who wants a given error would pick.
+std::vector<const Measurement*> paretoFront(const Family& f) {
+    std::vector<const Measurement*> all;
+    for (const Measurement& m : f.runs) all.push_back(&m);
+    std::sort(all.begin(), all.end(), [](const Measurement* a, const Measurement* b) {
+        return a->seconds != b->seconds ? a->seconds < b->seconds : a->error.rmse < b->error.rmse;
+    });
+    std::vector<const Measurement*> front;
+    for (const Measurement* m : all)
+        if (front.empty() || m->error.rmse < front.back()->error.rmse) front.push_back(m);
+    return front;
+}
+
+// Log scales cannot show 0: a perfect render or an unmeasurably short one sits at the floor.
+std::string point(const Measurement& m) {
+    return g3(std::max(m.seconds, 1e-4)) + " " + g3(std::max(m.error.rmse, 1e-3));
+}
+
+void runGnuplot(const SceneResult& r, const std::string& data, const std::string& plot,
+                const std::string& dataPath, const std::string& scriptPath,
                 const std::string& pngPath) {
-    std::string data, plot;
-    int index = 0, oursCurves = 0;
-    auto curves = [&](const Family& f, bool ours) {
-        std::map<uint32_t, std::vector<const Measurement*>> byFirst;
-        bool single = std::all_of(f.runs.begin(), f.runs.end(),
-                                  [](const Measurement& m) { return m.second == 1; });
-        for (const Measurement& m : f.runs) byFirst[single ? 0 : m.first].push_back(&m);
-        for (const auto& [first, runs] : byFirst) {
-            for (const Measurement* m : runs)
-                data += g3(std::max(m->seconds, 1e-4)) + " " + g3(std::max(m->error.rmse, 1e-3)) +
-                        " " + std::to_string(single ? m->first : m->second) + "\n";
-            data += "\n\n";
-            std::string title;
-            if (ours)
-                title = single ? "rsrun ANTIALIAS 1.." + std::to_string(runs.size())
-                               : "rsrun ANTIALIAS " + std::to_string(first) + ", DISTRIB 1..n";
-            else if (r.depthOfField)
-                title = "POV-Ray blur_samples n²";
-            else
-                title = single ? "POV-Ray +AM2 +R0.." + std::to_string(runs.size() - 1)
-                               : "POV-Ray +R" + std::to_string(first) + ", area n×n";
-            // Ours in blues and greens, POV-Ray's in oranges and reds.
-            static const char* oursColours[] = {"#08519c", "#4292c6", "#08306b", "#6baed6",
-                                                "#006d2c", "#41ab5d", "#00441b", "#74c476"};
-            static const char* povColours[] = {"#d94801", "#fd8d3c", "#a63603", "#f16913",
-                                               "#cb181d", "#7f2704", "#fb6a4a", "#67000d"};
-            size_t k = std::min<size_t>(ours ? index : index - oursCurves, 7);
-            std::string colour = ours ? oursColours[k] : povColours[k];
-            plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "'" + dataPath +
-                    "' index " + std::to_string(index) + " using 1:2 with linespoints " +
-                    (ours ? "dt 1 pt 7" : "dt 2 pt 4") + " lc rgb '" + colour +
-                    "' lw 1.5 title \"" + title + "\", '" + dataPath + "' index " +
-                    std::to_string(index) + " using 1:2:3 with labels offset 0.8,0.5 tc rgb '" +
-                    colour + "' font ',7' notitle";
-            ++index;
-        }
-    };
-    curves(r.ours, true);
-    oursCurves = index;
-    if (r.pov) curves(*r.pov, false);
     mustWrite(dataPath, data);
-    std::string script = "set terminal pngcairo noenhanced size 900,600 font 'DejaVu Sans,10'\n"
+    std::string script = "set terminal pngcairo noenhanced size 1000,620 font 'DejaVu Sans,10'\n"
                          "set output '" +
                          pngPath +
                          "'\n"
                          "set title \"" +
                          r.name +
                          ": error against render time (each against its own reference)\"\n"
-                         "set logscale xy\nset grid\nset key outside right top\n"
+                         "set logscale xy\nset grid\nset key inside bottom left opaque box\n"
                          "set xlabel 'render time (s)'\nset ylabel 'RMSE (0..255)'\n" +
                          plot + "\n";
     mustWrite(scriptPath, script);
     ChildResult c = run({"gnuplot", scriptPath}, ".", scriptPath + ".log");
     if (!c.ok) die("gnuplot failed on " + scriptPath + ":\n" + c.output);
+}
+
+// Scenes with area lights: every setting of each family as a faint point, and the family's
+// Pareto front as a line through its settings, labelled with them. Three families of up to 64
+// settings would be a tangle of curves; the fronts are what can be compared.
+void writeParetoChart(const SceneResult& r, const std::string& dataPath,
+                      const std::string& scriptPath, const std::string& pngPath) {
+    struct Style {
+        const char *name, *labels, *colour, *faint, *offset;
+        int open, filled;
+    };
+    auto style = [](Kind k) -> Style {
+        switch (k) {
+        case Kind::Grid:
+            return {
+                "rsrun, fixed grid", "ANTIALIAS,DISTRIB", "#1f5fa8", "#8fb3dc", "0.7,0.7", 6, 7};
+        case Kind::Adaptive:
+            return {"rsrun, DISTRIB ... ADAPTIVE",
+                    "ANTIALIAS,DISTRIB",
+                    "#1b8a3a",
+                    "#8cc99b",
+                    "0.7,-0.7",
+                    8,
+                    9};
+        case Kind::Pov:
+        default:
+            return {"POV-Ray, adaptive 1 area_light",
+                    "+R,n for n×n",
+                    "#d9480f",
+                    "#f2a477",
+                    "-0.7,0.7",
+                    4,
+                    5};
+        }
+    };
+    std::string data, plot;
+    int index = 0;
+    auto add = [&](const std::string& line) {
+        plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + line;
+    };
+    for (const Family* f : families(r)) {
+        Style s = style(f->kind);
+        for (const Measurement& m : f->runs) data += point(m) + "\n";
+        data += "\n\n";
+        add("'" + dataPath + "' index " + std::to_string(index++) + " using 1:2 with points pt " +
+            std::to_string(s.open) + " ps 0.7 lc rgb '" + s.faint + "' title \"" + s.name +
+            ": every setting\"");
+        for (const Measurement* m : paretoFront(*f))
+            data +=
+                point(*m) + " " + std::to_string(m->first) + "," + std::to_string(m->second) + "\n";
+        data += "\n\n";
+        std::string front = "'" + dataPath + "' index " + std::to_string(index++);
+        add(front + " using 1:2 with linespoints pt " + std::to_string(s.filled) +
+            " ps 1.1 lw 2 lc rgb '" + s.colour + "' title \"" + s.name +
+            ": fastest for its error (" + s.labels + ")\"");
+        add(front + " using 1:2:3 with labels offset " + s.offset + " tc rgb '" + s.colour +
+            "' font ',7' notitle");
+    }
+    runGnuplot(r, data, plot, dataPath, scriptPath, pngPath);
+}
+
+// Scenes without area lights: one curve per family through its single setting, for us
+// ANTIALIAS 1..n, for POV-Ray its antialiasing depth (or blur).
+void writeCurveChart(const SceneResult& r, const std::string& dataPath,
+                     const std::string& scriptPath, const std::string& pngPath) {
+    std::string data, plot;
+    int index = 0;
+    for (const Family* f : families(r)) {
+        bool ours = f->kind != Kind::Pov;
+        for (const Measurement& m : f->runs)
+            data += point(m) + " " + std::to_string(m.first) + "\n";
+        data += "\n\n";
+        std::string title = ours ? "rsrun ANTIALIAS 1.." + std::to_string(f->runs.size())
+                            : r.depthOfField
+                                ? "POV-Ray blur_samples n²"
+                                : "POV-Ray +AM2 +R0.." + std::to_string(f->runs.size() - 1);
+        std::string colour = ours ? "#1f5fa8" : "#d9480f";
+        plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "'" + dataPath + "' index " +
+                std::to_string(index) + " using 1:2 with linespoints " +
+                (ours ? "dt 1 pt 7" : "dt 2 pt 4") + " lc rgb '" + colour + "' lw 1.5 title \"" +
+                title + "\", '" + dataPath + "' index " + std::to_string(index) +
+                " using 1:2:3 with labels offset 0.8,0.5 tc rgb '" + colour + "' font ',7' notitle";
+        ++index;
+    }
+    runGnuplot(r, data, plot, dataPath, scriptPath, pngPath);
 }
 
 std::string cell(const Measurement& m) {
@@ -447,84 +570,227 @@ const Measurement* fastestWithin(const Family& f, double limit) {
 }
 
 std::string describeSetting(const Family& f, const Measurement& m, bool area, bool blur) {
-    if (f.renderer == "rsrun")
+    if (f.kind != Kind::Pov)
         return "ANTIALIAS " + std::to_string(m.first) +
-               (area ? ", DISTRIB " + std::to_string(m.second) : "");
+               (area ? ", DISTRIB " + std::to_string(m.second) : "") +
+               (f.kind == Kind::Adaptive ? " ADAPTIVE" : "");
     std::string s = blur ? "blur_samples " + std::to_string(m.first * m.first)
                          : (m.first == 0 ? "-A" : "+AM2 +R" + std::to_string(m.first));
     if (area) s += ", area " + std::to_string(m.second) + "×" + std::to_string(m.second);
     return s;
 }
 
-std::string machine() {
-    std::ifstream cpu("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(cpu, line))
-        if (line.rfind("model name", 0) == 0) {
-            size_t colon = line.find(':');
-            return line.substr(colon + 2);
+// The adaptive mode against the grid at one DISTRIB, over every ANTIALIAS measured at both.
+struct AdaptiveAtDistrib {
+    uint32_t distrib = 0;
+    double gridRays = 0, adaptiveRays = 0, gridSeconds = 0, adaptiveSeconds = 0;
+    double fastest = INFINITY, slowest = 0; // adaptive time over the grid's, per setting
+    double rmseAdded = -INFINITY;           // adaptive RMSE minus the grid's, the largest
+    double apart = 0;                       // RMSE between the two pictures, the largest
+    bool identical() const { return apart == 0.0; }
+};
+
+std::vector<AdaptiveAtDistrib> adaptiveByDistrib(const SceneResult& r) {
+    std::map<uint32_t, AdaptiveAtDistrib> by;
+    for (const Measurement& g : r.ours.runs)
+        for (const Measurement& a : r.adaptive->runs) {
+            if (g.first != a.first || g.second != a.second) continue;
+            AdaptiveAtDistrib& x = by[g.second];
+            x.distrib = g.second;
+            x.gridRays += double(g.shadowRays);
+            x.adaptiveRays += double(a.shadowRays);
+            x.gridSeconds += g.seconds;
+            x.adaptiveSeconds += a.seconds;
+            x.fastest = std::min(x.fastest, a.seconds / g.seconds);
+            x.slowest = std::max(x.slowest, a.seconds / g.seconds);
+            x.rmseAdded = std::max(x.rmseAdded, a.error.rmse - g.error.rmse);
+            x.apart = std::max(x.apart, a.fromGrid);
         }
-    return "unknown CPU";
+    std::vector<AdaptiveAtDistrib> v;
+    for (const auto& [d, x] : by) v.push_back(x);
+    return v;
+}
+
+std::string signedG3(double v) {
+    return (v > 0 ? "+" : "") + g3(v);
+}
+
+std::string adaptiveTable(const SceneResult& r, uint32_t maxSamples) {
+    std::string n = std::to_string(maxSamples);
+    std::string t = "| DISTRIB | shadow rays traced, adaptive / grid | render time, adaptive / "
+                    "grid | RMSE added by the adaptive mode, largest over ANTIALIAS 1.." +
+                    n +
+                    " | adaptive picture against the grid's, largest RMSE |\n"
+                    "|---|---|---|---|---|\n";
+    for (const AdaptiveAtDistrib& x : adaptiveByDistrib(r))
+        t += "| " + std::to_string(x.distrib) + " | " +
+             (x.gridRays > 0 ? percent(x.adaptiveRays / x.gridRays) : "—") + " | " +
+             percent(x.adaptiveSeconds / x.gridSeconds) + " | " + signedG3(x.rmseAdded) + " | " +
+             (x.identical() ? std::string("identical") : g3(x.apart)) + " |\n";
+    return t;
+}
+
+// The fastest adaptive render within `limit` whose picture is not the grid's: where it is, the
+// mode changed nothing and any difference in time is the machine's.
+const Measurement* fastestAdaptiveWithin(const Family& adaptive, double limit) {
+    const Measurement* best = nullptr;
+    for (const Measurement& m : adaptive.runs)
+        if (m.fromGrid > 0.0 && m.error.rmse <= limit && (!best || m.seconds < best->seconds))
+            best = &m;
+    return best;
+}
+
+// "40 % to 60 %", or "60 %" when both round alike.
+std::string span(double lo, double hi) {
+    return percent(lo) == percent(hi) ? percent(lo) : percent(lo) + " to " + percent(hi);
+}
+
+std::string distribRange(const std::vector<uint32_t>& d) {
+    if (d.size() == 1) return "DISTRIB " + std::to_string(d[0]);
+    return "DISTRIB " + std::to_string(d.front()) + ".." + std::to_string(d.back());
+}
+
+// When the adaptive mode pays, in the measured figures: where its pictures are the grid's,
+// from which DISTRIB every render of it is faster, and which errors it reaches faster.
+std::string adaptiveFindings(const SceneResult& r) {
+    const Family& grid = r.ours;
+    const Family& adaptive = *r.adaptive;
+    std::vector<AdaptiveAtDistrib> by = adaptiveByDistrib(r);
+    std::string s;
+    std::vector<uint32_t> same, cheaper;
+    for (const AdaptiveAtDistrib& x : by)
+        if (x.identical()) same.push_back(x.distrib);
+    if (!same.empty())
+        s += "At " + distribRange(same) +
+             " the adaptive mode's pictures are the grid's (it traced every cell), so only the "
+             "machine's noise tells their times apart. ";
+    // The run of DISTRIB at the top where every adaptive render beat the grid's.
+    double fastest = INFINITY, slowest = 0, added = -INFINITY, raysLo = INFINITY, raysHi = 0;
+    for (auto x = by.rbegin(); x != by.rend() && !x->identical() && x->slowest < 1.0; ++x) {
+        cheaper.insert(cheaper.begin(), x->distrib);
+        fastest = std::min(fastest, x->fastest);
+        slowest = std::max(slowest, x->slowest);
+        added = std::max(added, x->rmseAdded);
+        double rays = x->gridRays > 0 ? x->adaptiveRays / x->gridRays : 1.0;
+        raysLo = std::min(raysLo, rays);
+        raysHi = std::max(raysHi, rays);
+    }
+    if (!cheaper.empty())
+        s += "At " + distribRange(cheaper) +
+             " every adaptive render was faster than the grid's at the same setting (" +
+             span(fastest, slowest) + " of its time, with " + span(raysLo, raysHi) +
+             " of its shadow rays) and changed the RMSE by at most " + signedG3(added) + ". ";
+    else
+        s += "At no DISTRIB was every adaptive render faster than the grid's at the same "
+             "setting. ";
+    // The summary's two error levels and a stricter one.
+    std::vector<std::string> pays, even;
+    for (double limit : {2.0, 1.0, 0.5}) {
+        const Measurement* g = fastestWithin(grid, limit);
+        const Measurement* a = fastestAdaptiveWithin(adaptive, limit);
+        std::string what = "RMSE ≤ " + g3(limit);
+        auto said = [&](const Family& f, const Measurement* m) {
+            return describeSetting(f, *m, true, false) + " in " + g3(m->seconds) + " s";
+        };
+        if (a && (!g || a->seconds < g->seconds))
+            pays.push_back(what + " (" + said(adaptive, a) + " against " +
+                           (g ? said(grid, g) : std::string("the grid not reaching it")) + ")");
+        else if (g) {
+            std::string other = a                                ? " against " + said(adaptive, a)
+                                : fastestWithin(adaptive, limit) ? "; the adaptive mode only where "
+                                                                   "its picture is the grid's"
+                                                                 : "; the adaptive mode did not "
+                                                                   "reach it";
+            even.push_back(what + " (" + said(grid, g) + other + ")");
+        }
+    }
+    if (!pays.empty()) {
+        s += "It pays for ";
+        for (size_t i = 0; i < pays.size(); ++i) s += (i ? ", " : "") + pays[i];
+        s += ". ";
+    }
+    if (!even.empty()) {
+        s += "The grid gets there as fast or faster for ";
+        for (size_t i = 0; i < even.size(); ++i) s += (i ? ", " : "") + even[i];
+        s += ".";
+    }
+    return s;
+}
+
+std::string summaryCell(const SceneResult& r, const Family* f, double limit) {
+    if (!f) return " — |";
+    const Measurement* m = fastestWithin(*f, limit);
+    if (!m) return " not reached |";
+    return " " + describeSetting(*f, *m, r.areaLights, r.depthOfField && f->kind == Kind::Pov) +
+           (m->fromGrid == 0.0 ? " (the grid's picture)" : "") + ": " + g3(m->seconds) + " s |";
 }
 
 void writeDoc(const Options& o, const std::vector<SceneResult>& results, const std::string& docPath,
-              const std::string& chartDir) {
+              const std::string& chartDir, double runSeconds) {
     unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     char date[32];
     std::time_t t = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&t));
     std::string d = "# Accuracy against render time\n\n";
-    d += "Written by `tools/accuracy` on " + std::string(date) + " (" + machine() + ", " +
-         std::to_string(threads) +
-         " threads). Every figure on this page is a measurement of that run; run the command again "
-         "to "
-         "measure your machine (docs/tools.md describes its options).\n\n";
-    d +=
-        "## Method\n\n"
-        "- Each scene's first job is rendered once as a converged reference, then at every "
-        "ANTIALIAS 1.." +
-        std::to_string(o.maxSamples) +
-        " and, where the scene has area lights (a light with "
-        "SIZE and SHADOW), every DISTRIB SOFTSHADOW 1.." +
-        std::to_string(o.maxSamples) +
-        " (scenes without one "
-        "render the same picture at every DISTRIB, so only DISTRIB 1 is run).\n"
-        "- The error is the RMSE over all channels on the 0..255 scale against the reference "
-        "(`rsrun --compare` prints the same measure); the time is the render alone (no start-up, "
-        "no scene loading), the fastest of " +
-        std::to_string(o.repeat) +
-        " runs.\n"
-        "- POV-Ray 3.7 renders the same scene translated by rsaccuracy (geometry, camera, lights "
-        "and surface attributes; what the translation leaves out is listed per scene). Its "
-        "settings: adaptive antialiasing `+AM2 +A0.1 +R0..." +
-        std::to_string(o.povMaxDepth) +
-        "` (0 = off), "
-        "area lights of n×n with `adaptive 1 jitter circular orient`, and for a camera with an "
-        "aperture `focal_blur` with n² `blur_samples` instead of antialiasing. Its time is its own "
-        "Trace Time (no parsing), with as many threads; its error is against its own converged "
-        "reference, since its shading differs from RayStorm's.\n"
-        "- Both renderers' references are listed with how far apart they are: that number is "
-        "how close the translation is, not an error of either renderer.\n\n";
+    d += "Written by `tools/accuracy` on " + std::string(date) +
+         (o.revision.empty() ? std::string() : " from " + o.revision) + ", on " +
+         machineDescription() + ", with " + std::to_string(threads) + " threads; the run took " +
+         g3(runSeconds / 60.0) +
+         " minutes. Every figure on this page is a measurement of that run; run the command "
+         "again to measure your machine (docs/tools.md describes its options).\n\n";
+    std::string n = std::to_string(o.maxSamples);
+    d += "## Method\n\n"
+         "- Each scene's first job is rendered once as a converged reference, then at every "
+         "ANTIALIAS 1.." +
+         n +
+         " and, where the scene has area lights (a light with SIZE and SHADOW), every DISTRIB "
+         "SOFTSHADOW 1.." +
+         n +
+         " (scenes without one render the same picture at every DISTRIB, so only DISTRIB 1 is "
+         "run).\n";
+    if (o.adaptive)
+        d += "- Where the scene has area lights, every one of those settings is rendered again in "
+             "the adaptive area-light mode (`DISTRIB SOFTSHADOW m ADAPTIVE`, `rsrun "
+             "--softshadow-mode adaptive`; [sampling.md](sampling.md#adaptive-area-lights-distrib"
+             "--adaptive)), right after the same setting on the fixed grid; the grid's renders "
+             "are made with the mode off whatever the script says.\n";
+    d += "- The error is the RMSE over all channels on the 0..255 scale against the reference "
+         "(`rsrun --compare` prints the same measure); the time is the render alone (no "
+         "start-up, no scene loading), the fastest of at least " +
+         std::to_string(o.repeat) + " runs (short renders run until their runs add up to " +
+         g3(kMinTimedSeconds) + " s, at most " + std::to_string(kMaxRepeats) +
+         " times).\n"
+         "- POV-Ray 3.7 renders the same scene translated by rsaccuracy (geometry, camera, lights "
+         "and surface attributes; what the translation leaves out is listed per scene). Its "
+         "settings: adaptive antialiasing `+AM2 +A0.1 +R0.." +
+         std::to_string(o.povMaxDepth) +
+         "` (0 = off), area lights of n×n with `adaptive 1 jitter circular orient`, and for a "
+         "camera with an aperture `focal_blur` with n² `blur_samples` instead of antialiasing. "
+         "Its time is its own Trace Time (no parsing), with as many threads; its error is "
+         "against its own converged reference, since its shading differs from RayStorm's.\n"
+         "- The translation is calibrated to trace what RayStorm traces: the camera moves half "
+         "a pixel left and down (RayStorm samples a pixel at its integer coordinate, POV-Ray at "
+         "its centre); an n×n jittered area light gets axes of 2·SIZE·(n−1)/n (POV-Ray spreads "
+         "its n points from end to end of an axis and jitters each by half a cell, so they "
+         "reach n/(n−1) of half the axis); focal blur gets an aperture of 4·√(4/3)·APERTURE "
+         "(POV-Ray's lens is a disk of radius aperture/4, and a disk of radius √(4/3)·APERTURE "
+         "spreads its points as far along each axis as RayStorm's square lens of half-side "
+         "APERTURE).\n"
+         "- Both renderers' references are listed with how far apart they are: that number is "
+         "how close the translation is, not an error of either renderer.\n\n";
     d += "## Summary\n\nThe fastest setting that brings the RMSE to 1 or below (one grey level), "
-         "and to "
-         "2 or below:\n\n| scene | rsrun, RMSE ≤ 1 | POV-Ray, RMSE ≤ 1 | rsrun, RMSE ≤ 2 | "
-         "POV-Ray, RMSE ≤ 2 |\n"
-         "|---|---|---|---|---|\n";
+         "and to 2 or below (— : the scene has no area light, so there is no adaptive mode to "
+         "measure):\n\n"
+         "| scene | rsrun, RMSE ≤ 1 | rsrun adaptive, RMSE ≤ 1 | POV-Ray, RMSE ≤ 1 | rsrun, "
+         "RMSE ≤ 2 | rsrun adaptive, RMSE ≤ 2 | POV-Ray, RMSE ≤ 2 |\n"
+         "|---|---|---|---|---|---|---|\n";
     for (const SceneResult& r : results) {
         d += "| " + r.name + " |";
-        for (double limit : {1.0, 2.0})
-            for (const Family* f : {&r.ours, r.pov ? &*r.pov : nullptr}) {
-                const Measurement* m = f ? fastestWithin(*f, limit) : nullptr;
-                if (!f)
-                    d += " not run |";
-                else if (!m)
-                    d += " not reached |";
-                else
-                    d += " " +
-                         describeSetting(*f, *m, r.areaLights,
-                                         r.depthOfField && f->renderer == "povray") +
-                         ": " + g3(m->seconds) + " s |";
-            }
+        for (double limit : {1.0, 2.0}) {
+            d += summaryCell(r, &r.ours, limit);
+            d += summaryCell(r, r.adaptive ? &*r.adaptive : nullptr, limit);
+            d += o.povray && r.pov ? summaryCell(r, &*r.pov, limit) : " not run |";
+        }
         d += "\n";
     }
     for (const SceneResult& r : results) {
@@ -532,16 +798,21 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
         d += "`scenes/" + r.name + ".ray`, " + std::to_string(r.width) + "×" +
              std::to_string(r.height) + "; the script itself asks for ANTIALIAS " +
              std::to_string(r.jobAntialias) + ", DISTRIB SOFTSHADOW " +
-             std::to_string(r.jobSoftShadow) +
+             std::to_string(r.jobSoftShadow) + (r.jobAdaptive ? " ADAPTIVE" : "") +
              (r.depthOfField ? "; depth of field (active from ANTIALIAS 2)" : "") + ".\n\n";
         d += "![" + r.name + "](" + chartDir + "/" + r.name + ".png)\n\n";
+        if (r.areaLights)
+            d += "Each point is one setting; the lines join each family's settings that no "
+                 "other setting of the family beats on both time and error, labelled with "
+                 "them.\n\n";
         d += "Reference: " + r.ours.referenceDescription + ", " + g3(r.ours.referenceSeconds) +
              " s.\n";
         if (r.pov) {
             d += "POV-Ray reference: " + r.pov->referenceDescription + ", " +
                  g3(r.pov->referenceSeconds) + " s.\n";
             if (r.referencesApart)
-                d += "The two references differ by RMSE " + g3(r.referencesApart->rmse) + ".\n";
+                d += "The two references differ by RMSE " + g3(r.referencesApart->rmse) +
+                     " (PSNR " + g3(r.referencesApart->psnr) + " dB).\n";
             if (!r.povApproximations.empty()) {
                 d += "Translation: ";
                 for (size_t i = 0; i < r.povApproximations.size(); ++i)
@@ -551,7 +822,16 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
         } else if (!r.povSkipped.empty()) {
             d += "POV-Ray: not run (" + r.povSkipped + ").\n";
         }
-        d += "\nrsrun, RMSE / render time:\n\n" + table(r.ours, "ANTIALIAS", "DISTRIB");
+        if (r.adaptive) d += "\n" + adaptiveFindings(r) + "\n";
+        d += "\nrsrun" + std::string(r.adaptive ? " on the fixed grid" : "") +
+             ", RMSE / render time:\n\n" + table(r.ours, "ANTIALIAS", "DISTRIB");
+        if (r.adaptive) {
+            d += "\nrsrun with DISTRIB ... ADAPTIVE, RMSE / render time:\n\n" +
+                 table(*r.adaptive, "ANTIALIAS", "DISTRIB");
+            d += "\nThe adaptive mode against the grid, DISTRIB by DISTRIB (rays and times "
+                 "summed over ANTIALIAS 1.." +
+                 n + "):\n\n" + adaptiveTable(r, o.maxSamples);
+        }
         if (r.pov)
             d += "\nPOV-Ray, RMSE / trace time:\n\n" +
                  table(*r.pov, r.depthOfField ? "blur n (n² samples)" : "+R (0 = -A)", "area");
@@ -594,6 +874,11 @@ int runAccuracy(int argc, char** argv) {
     app.add_option("--pov-max-depth", o.povMaxDepth,
                    "Largest POV-Ray +AM2 depth measured (default 4)")
         ->check(CLI::Range(1, 9));
+    app.add_option("--adaptive", o.adaptive,
+                   "Measure DISTRIB ... ADAPTIVE beside the grid where a scene has area lights "
+                   "(1, the default) or not (0)");
+    app.add_option("--revision", o.revision,
+                   "The code measured, as the page names it (tools/accuracy passes the commit)");
     app.add_flag("-q,--quiet", o.quiet, "No progress line");
     try {
         app.parse(argc, argv);
@@ -602,6 +887,7 @@ int runAccuracy(int argc, char** argv) {
         return e.get_exit_code() == 0 ? code : 2;
     }
     fs::create_directories(o.out);
+    const double started = now();
 
     std::vector<Scene> scenes;
     for (const std::string& path : o.scenes) scenes.push_back(compile(path));
@@ -615,6 +901,8 @@ int runAccuracy(int argc, char** argv) {
         const SceneResult& r = results.back();
         const Measurement* best = fastestWithin(r.ours, 1.0);
         std::cout << r.name << ": " << r.ours.runs.size() << " rsrun renders"
+                  << (r.adaptive ? ", " + std::to_string(r.adaptive->runs.size()) + " adaptive"
+                                 : std::string())
                   << (r.pov ? ", " + std::to_string(r.pov->runs.size()) + " POV-Ray renders"
                             : std::string())
                   << "; RMSE <= 1 "
@@ -629,11 +917,13 @@ int runAccuracy(int argc, char** argv) {
                                          : (fs::path(o.doc).parent_path() / "accuracy").string();
     fs::create_directories(chartDir);
     for (const SceneResult& r : results)
-        writeChart(r, fs::absolute(o.out + "/" + r.name + "/chart.dat").string(),
-                   fs::absolute(o.out + "/" + r.name + "/chart.gp").string(),
-                   fs::absolute(chartDir + "/" + r.name + ".png").string());
+        (r.areaLights ? writeParetoChart : writeCurveChart)(
+            r, fs::absolute(o.out + "/" + r.name + "/chart.dat").string(),
+            fs::absolute(o.out + "/" + r.name + "/chart.gp").string(),
+            fs::absolute(chartDir + "/" + r.name + ".png").string());
     std::string doc = o.doc.empty() ? o.out + "/accuracy.md" : o.doc;
-    writeDoc(o, results, doc, o.doc.empty() ? fs::absolute(o.out).string() : "accuracy");
+    writeDoc(o, results, doc, o.doc.empty() ? fs::absolute(o.out).string() : "accuracy",
+             now() - started);
     std::cout << "wrote " << doc << ", " << o.out << "/accuracy.csv and the charts in " << chartDir
               << '\n';
     return 0;
