@@ -6,4 +6,4 @@ add_library(rs_import STATIC
   threeds.cpp
   triangulate.cpp
 )
-target_link_libraries(rs_import PUBLIC rs_base rs_math glm::glm)
+target_link_libraries(rs_import PUBLIC rs_base rs_math rs_schema glm::glm)

@@ -23,6 +23,7 @@
 #pragma once
 
 #include "base/expected.h"
+#include "schema/vocabulary.h"
 
 #include <array>
 #include <cstdint>
@@ -42,17 +43,8 @@ struct Placement {
     glm::dvec3 scale{1.0};
 };
 
-// RayStorm's surface model with its renderer defaults (spec 1.3); colours are internal floats
-// (1.0 = byte 255).
-struct SurfaceAttributes {
-    glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
-    glm::vec3 difftrans{0.0f}, spectrans{1.0f};
-    glm::vec3 reflect{0.0f}, transpar{0.0f};
-    float refexp = 12.0f, transexp = 12.0f, transluc = 0.0f, refrindex = 1.0f, foglen = 0.0f;
-    bool bright = false;
-
-    bool operator==(const SurfaceAttributes&) const = default;
-};
+// RayStorm's surface model with its defaults, the one every stage shares (schema/vocabulary.h).
+using vocabulary::SurfaceAttributes;
 
 // An Imagine texture from a TDDD TXT3/TXT4 chunk. `file` is the texture name with ".itx"
 // appended unless it already ends in it (the original always appended; Imagine names in the

@@ -34,19 +34,14 @@ texture::TextureAxes unpack(const fb::Axes& a) {
 
 Surface unpack(const fb::SceneFile& file, const fb::Surface& s) {
     Surface out;
-    out.material = Material{toGlm(*s.ambient()),
-                            toGlm(*s.diffuse()),
-                            toGlm(*s.specular()),
-                            toGlm(*s.difftrans()),
-                            toGlm(*s.spectrans()),
-                            toGlm(*s.reflect()),
-                            toGlm(*s.transpar()),
-                            s.refexp(),
-                            s.transexp(),
-                            s.transluc(),
-                            s.refrindex(),
-                            s.foglen(),
-                            s.bright()};
+    // Every attribute of the vocabulary, under its own name.
+#define RS_UNPACK_COLOUR(member, keyword, value) out.material.member = toGlm(*s.member());
+    RS_SURFACE_COLOURS(RS_UNPACK_COLOUR)
+#undef RS_UNPACK_COLOUR
+#define RS_UNPACK_VALUE(member, ...) out.material.member = s.member();
+    RS_SURFACE_NUMBERS(RS_UNPACK_VALUE)
+    RS_SURFACE_SWITCHES(RS_UNPACK_VALUE)
+#undef RS_UNPACK_VALUE
     if (s.brushes())
         for (const fb::Brush* b : *s.brushes()) {
             texture::Brush m;
@@ -122,8 +117,8 @@ Shader::Shader(const fb::SceneFile& file, const fb::Scene& scene, const fb::Job&
     for (size_t i = 0; i < surfaces_.size(); ++i) {
         const fb::Surface& fs = *scene.surfaces()->Get(static_cast<flatbuffers::uoffset_t>(i));
         const Surface& s = surfaces_[i];
-        bool opaque = !fs.transmits() &&
-                      (options.shortcuts || (s.brushes.empty() && s.textures.empty()));
+        bool opaque =
+            !fs.transmits() && (options.shortcuts || (s.brushes.empty() && s.textures.empty()));
         opaque_.push_back(opaque ? 1 : 0);
         anyTransparent_ = anyTransparent_ || !opaque;
     }
@@ -287,8 +282,8 @@ Color Shader::transmitted(const glm::vec3& from, const glm::vec3& toLight, float
     // Any opaque blocker ends it, and the octree can stop at the first one it meets; a segment
     // that met nothing at all lets the light through unfiltered.
     ++counts.shadow;
-    Occlusion met = geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose,
-                                       subset);
+    Occlusion met =
+        geometry_.occluded(ray, tMin, distance, exclude, opaque_, counts.trace, pose, subset);
     if (met == Occlusion::Blocked) return Color(0.0f);
     if (met == Occlusion::Clear) return light;
     // Each transparent surface on the way filters the light (a transparent sphere filters
@@ -444,12 +439,12 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
                                     SampleUse::LightCell);
             }
             bool jitter = ls.jitter || ls.referenceSide > 0;
-            float a = jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex,
-                                        SampleUse::LightX)
-                             : 0.5f;
-            float b = jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex,
-                                        SampleUse::LightY)
-                             : 0.5f;
+            float a =
+                jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex, SampleUse::LightX)
+                       : 0.5f;
+            float b =
+                jitter ? random01(pixel.key, pixel.sample * 64 + k, lightIndex, SampleUse::LightY)
+                       : 0.5f;
             glm::vec2 q = diskPoint(cell % n, cell / n, n, a, b);
             position += light.size * (q.x * u + q.y * v);
         }
@@ -477,8 +472,8 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
                            reach);
     };
     if (area && ls.adaptive && samples > 4)
-        return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kZero),
-                            colour, counts);
+        return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kZero), colour,
+                            counts);
     Color sum(0.0f);
     for (uint32_t k = 0; k < samples; ++k) {
         Sample sm = aim(k);
@@ -554,8 +549,8 @@ void Shader::direct(const HitFrame& f, uint32_t lightIndex, const Path& path, Ra
     float cosine = s.bright ? 1.0f : -glm::dot(ld, f.n);
     if (!(cosine > 0.0f) && !(s.transluc > kZero)) return;
     bool shadowed = light.shadow && !quick_ && !s.bright;
-    lc = lightReaching(light, lightIndex, f.h, f.g, t, lc, shadowed, f.offset, f.self, path,
-                       counts);
+    lc =
+        lightReaching(light, lightIndex, f.h, f.g, t, lc, shadowed, f.offset, f.self, path, counts);
     if (!anyAbove(lc, kZero)) return;
     // Added to c term by term, in the order RayStorm adds them (the sums round alike).
     if (cosine > 0.0f) {

@@ -5,6 +5,7 @@
 
 #include "math/keyframes.h"
 #include "render/geometry.h"
+#include "schema/vocabulary.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
 
@@ -16,12 +17,9 @@ namespace rs::render {
 
 using Color = glm::vec3;
 
-// The attributes shading reads at a hit, after brushes and textures have had their say.
-struct Material {
-    Color ambient, diffuse, specular, difftrans, spectrans, reflect, transpar;
-    float refexp, transexp, transluc, refrindex, foglen;
-    bool bright;
-};
+// The attributes shading reads at a hit (schema/vocabulary.h), after brushes and textures have
+// had their say.
+using Material = vocabulary::SurfaceAttributes;
 
 struct SurfaceTexture {
     texture::Kind kind;

@@ -235,12 +235,7 @@ struct CommandTable {
                                    const import::Surface& in, std::optional<uint32_t> actor) {
         Surface s;
         s.name = object + ":" + in.name;
-        const import::SurfaceAttributes& a = in.attributes;
-        s.ambient = a.ambient, s.diffuse = a.diffuse, s.specular = a.specular;
-        s.difftrans = a.difftrans, s.spectrans = a.spectrans, s.reflect = a.reflect;
-        s.transpar = a.transpar, s.refexp = a.refexp, s.transexp = a.transexp;
-        s.transluc = a.transluc, s.refrindex = a.refrindex, s.foglen = a.foglen,
-        s.bright = a.bright;
+        static_cast<vocabulary::SurfaceAttributes&>(s) = in.attributes;
         for (const import::BrushRef& br : in.brushes) {
             if (br.type == import::BrushType::Reflection) {
                 c.warn("'" + in.name + "' has an Imagine reflection brush (" + br.file +
@@ -375,13 +370,16 @@ struct CommandTable {
         return {};
     }
 
-    static Reply valueAttribute(B& b, const C& c, float Surface::*field, bool positive) {
+    static Reply valueAttribute(B& b, const C& c, float Surface::*field, float lowest,
+                                bool inclusive) {
         Surface& s = currentSurface(b);
         float v = c.real("VALUE", s.*field);
-        if (v < 0 || (positive && v <= 0)) {
-            fail(std::string("VALUE must be ") + (positive ? "positive" : "zero or positive") +
-                     ", not " + quote(c.item("VALUE")->text),
-                 0, c.item("VALUE"));
+        if (!vocabulary::withinLimit(v, lowest, inclusive)) {
+            std::string limit = lowest == 0.0f
+                                    ? (inclusive ? "zero or positive" : "positive")
+                                    : (inclusive ? "at least " : "above ") + std::to_string(lowest);
+            fail("VALUE must be " + limit + ", not " + quote(c.item("VALUE")->text), 0,
+                 c.item("VALUE"));
         }
         s.*field = v;
         return {};
@@ -677,30 +675,18 @@ struct CommandTable {
             b.sceneChanged_ = true;
             return {};
         });
-        add("AMBIENT", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::ambient); });
-        add("DIFFUSE", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::diffuse); });
-        add("SPECULAR", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::specular); });
-        add("DIFFTRANS", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::difftrans); });
-        add("SPECTRANS", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::spectrans); });
-        add("REFLECT", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::reflect); });
-        add("TRANSPAR", "COLOR/A",
-            [](B& b, const C& c) { return colorAttribute(b, c, &Surface::transpar); });
-        add("REFEXP", "VALUE/A",
-            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refexp, false); });
-        add("TRANSEXP", "VALUE/A",
-            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transexp, false); });
-        add("TRANSLUC", "VALUE/A",
-            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::transluc, false); });
-        add("REFRINDEX", "VALUE/A",
-            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::refrindex, true); });
-        add("FOGLEN", "VALUE/A",
-            [](B& b, const C& c) { return valueAttribute(b, c, &Surface::foglen, false); });
+        // One command per attribute of the vocabulary (schema/vocabulary.h).
+#define RS_COLOUR_COMMAND(member, keyword, value)                                                  \
+    add(#keyword, "COLOR/A",                                                                       \
+        [](B& b, const C& c) { return colorAttribute(b, c, &Surface::member); });
+        RS_SURFACE_COLOURS(RS_COLOUR_COMMAND)
+#undef RS_COLOUR_COMMAND
+#define RS_NUMBER_COMMAND(member, keyword, value, lowest, inclusive)                               \
+    add(#keyword, "VALUE/A", [](B& b, const C& c) {                                                \
+        return valueAttribute(b, c, &Surface::member, lowest, inclusive);                          \
+    });
+        RS_SURFACE_NUMBERS(RS_NUMBER_COMMAND)
+#undef RS_NUMBER_COMMAND
         add("IMTEXTURE",
             "NAME/A,POS,ALIGN,SIZE,P1,P2,P3,P4,P5,P6,P7,P8,P9,P10,P11,P12,P13,P14,P15,P16,ACTOR",
             [](B& b, const C& c) -> Reply {

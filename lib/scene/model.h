@@ -4,6 +4,7 @@
 #pragma once
 
 #include "image/image.h"
+#include "schema/vocabulary.h"
 #include "texture/brush.h"
 #include "texture/texture.h"
 
@@ -54,21 +55,10 @@ struct Picture {
     std::vector<uint8_t> pixels; // rows top to bottom, straight alpha
 };
 
-struct Surface {
+// A surface: its attributes (schema/vocabulary.h: every attribute, its default and its limit),
+// its name, and what changes it per hit.
+struct Surface : vocabulary::SurfaceAttributes {
     std::string name;
-    Color ambient{1.0f};
-    Color diffuse{1.0f};
-    Color specular{1.0f};
-    Color difftrans{0.0f};
-    Color spectrans{1.0f};
-    Color reflect{0.0f};
-    Color transpar{0.0f};
-    float refexp = 12.0f;
-    float transexp = 12.0f;
-    float transluc = 0.0f;
-    float refrindex = 1.0f;
-    float foglen = 0.0f;
-    bool bright = false;
     // Applied at every hit: the brushes in definition order, then the textures.
     std::vector<Brush> brushes;
     std::vector<Texture> textures;

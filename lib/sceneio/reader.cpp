@@ -1,6 +1,7 @@
-#include "sceneio/geometry_io.h"
 #include "math/tolerances.h"
+#include "sceneio/geometry_io.h"
 #include "sceneio/scene_file.h"
+#include "schema/vocabulary.h"
 
 #include <cerrno>
 #include <cmath>
@@ -138,12 +139,16 @@ void checkActor(Checker& check, const fb::Actor& a, const std::string& where) {
 
 void checkSurface(Checker& check, const fb::Surface& sf, size_t pictures, size_t actors,
                   const std::string& where) {
-    bool ok = finite(sf.ambient()) && finite(sf.diffuse()) && finite(sf.specular()) &&
-              finite(sf.difftrans()) && finite(sf.spectrans()) && finite(sf.reflect()) &&
-              finite(sf.transpar()) && finite(sf.refexp()) && finite(sf.transexp()) &&
-              finite(sf.transluc()) && finite(sf.refrindex()) && finite(sf.foglen()) &&
-              sf.refrindex() > 0;
-    check(ok, where + " has a value that is not finite");
+    // Every attribute of the vocabulary: colours finite, numbers within their limits.
+    bool ok = true;
+#define RS_CHECK_COLOUR(member, keyword, value) ok = ok && finite(sf.member());
+    RS_SURFACE_COLOURS(RS_CHECK_COLOUR)
+#undef RS_CHECK_COLOUR
+#define RS_CHECK_NUMBER(member, keyword, value, lowest, inclusive)                                 \
+    ok = ok && vocabulary::withinLimit(sf.member(), lowest, inclusive);
+    RS_SURFACE_NUMBERS(RS_CHECK_NUMBER)
+#undef RS_CHECK_NUMBER
+    check(ok, where + " has a value that is not finite or is out of range");
     if (sf.textures())
         for (const fb::Texture* t : *sf.textures()) {
             bool params = t->parameters() && t->parameters()->size() == 16;
@@ -253,10 +258,9 @@ Expected<void> validate(const fb::SceneFile& file) {
             if (check(camOk, where + " has a bad camera")) {
                 glm::dvec3 dir = toGlm(*c.viewpoint()) - toGlm(*c.position());
                 glm::dvec3 up = toGlm(*c.viewup());
-                bool frame =
-                    glm::length(dir) > 0 && glm::length(up) > 0 &&
-                    glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) >=
-                        tolerance::kParallelSine;
+                bool frame = glm::length(dir) > 0 && glm::length(up) > 0 &&
+                             glm::length(glm::cross(glm::normalize(dir), glm::normalize(up))) >=
+                                 tolerance::kParallelSine;
                 check(frame,
                       where + " has a camera whose view direction is parallel to its up vector");
             }

@@ -1,5 +1,6 @@
 #include "sceneio/geometry_io.h"
 #include "sceneio/scene_file.h"
+#include "schema/vocabulary.h"
 
 #include <algorithm>
 #include <glm/common.hpp>
@@ -55,15 +56,26 @@ flatbuffers::Offset<fb::Scene> writeScene(flatbuffers::FlatBufferBuilder& fbb,
                 fb::CreateTexture(fbb, static_cast<fb::TextureKind>(t.kind),
                                   fbb.CreateVector(t.parameters.data(), t.parameters.size()),
                                   writeAxes(fbb, t.axes), actorIndex(t.actor)));
-        fb::Vec3 ambient = toFb(sf.ambient), diffuse = toFb(sf.diffuse),
-                 specular = toFb(sf.specular), difftrans = toFb(sf.difftrans),
-                 spectrans = toFb(sf.spectrans), reflect = toFb(sf.reflect),
-                 transpar = toFb(sf.transpar);
-        surfaces.push_back(fb::CreateSurface(
-            fbb, fbb.CreateString(sf.name), &ambient, &diffuse, &specular, &difftrans, &spectrans,
-            &reflect, &transpar, sf.refexp, sf.transexp, sf.transluc, sf.refrindex, sf.foglen,
-            sf.bright, fbb.CreateVector(brushes), fbb.CreateVector(textures), traits.transmits,
-            traits.bendsNormal));
+        auto name = fbb.CreateString(sf.name);
+        auto brushVector = fbb.CreateVector(brushes);
+        auto textureVector = fbb.CreateVector(textures);
+        fb::SurfaceBuilder out(fbb);
+        out.add_name(name);
+        // Every attribute of the vocabulary, under its own name (schema/vocabulary.h).
+#define RS_WRITE_COLOUR(member, keyword, value)                                                    \
+    fb::Vec3 member = toFb(sf.member);                                                             \
+    out.add_##member(&member);
+        RS_SURFACE_COLOURS(RS_WRITE_COLOUR)
+#undef RS_WRITE_COLOUR
+#define RS_WRITE_VALUE(member, ...) out.add_##member(sf.member);
+        RS_SURFACE_NUMBERS(RS_WRITE_VALUE)
+        RS_SURFACE_SWITCHES(RS_WRITE_VALUE)
+#undef RS_WRITE_VALUE
+        out.add_brushes(brushVector);
+        out.add_textures(textureVector);
+        out.add_transmits(traits.transmits);
+        out.add_bends_normal(traits.bendsNormal);
+        surfaces.push_back(out.Finish());
     }
     std::vector<flatbuffers::Offset<fb::Light>> lights;
     for (const scene::Light& l : s.lights) {
