@@ -18,9 +18,15 @@ option(RS_BENCH_SCENES "Build the benchmark of our own scenes against POV-Ray (t
 
 include(cmake/Dependencies.cmake)
 
+option(RS_WERROR "Treat warnings in the project's own code as errors" ON)
+
 # Floating-point contraction changes results between machines; keep it off so every build
-# renders the same pixels.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# renders the same pixels. Warnings are errors in our own code (third-party and generated
+# headers are included as system headers, whose warnings are not ours to fix).
+add_compile_options(-Wall -Wextra -Wshadow -ffp-contract=off)
+if(RS_WERROR)
+  add_compile_options(-Werror)
+endif()
 # GCC 12 reports "literal" + std::string&& as overlapping memcpy at -O2 (GCC bug 105329), a false
 # positive in libstdc++ itself.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

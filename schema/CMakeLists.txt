@@ -20,7 +20,8 @@ add_custom_target(rs_schema_generate DEPENDS ${gen}/schema/scene_generated.h)
 
 add_library(rs_schema INTERFACE)
 # The generated headers, and schema/encoding.h beside scene.fbs.
-target_include_directories(rs_schema INTERFACE ${gen} ${PROJECT_SOURCE_DIR})
+target_include_directories(rs_schema SYSTEM INTERFACE ${gen})
+target_include_directories(rs_schema INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rs_schema INTERFACE flatbuffers::flatbuffers)
 add_dependencies(rs_schema rs_schema_generate)
 

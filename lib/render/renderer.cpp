@@ -1,6 +1,6 @@
 #include "render/renderer.h"
-#include "math/tolerances.h"
 
+#include "math/tolerances.h"
 #include "render/camera.h"
 #include "render/sampling.h"
 
@@ -41,15 +41,14 @@ class JobRender {
           timeFrom_(options.timeFrom.value_or(job_.time_from())),
           timeTo_(options.timeTo.value_or(options.timeFrom ? timeFrom_ : job_.time_to())),
           reference_(options.referenceSide > 0),
-          n_(reference_               ? options.referenceSide
+          n_(reference_              ? options.referenceSide
              : options.antialias > 0 ? options.antialias
                                      : job_.antialias()->samples()),
           shader_(file, *file.scenes()->Get(job_.scene()), job_, lightSampling(),
                   ShaderOptions{options.shortcuts}),
           top_(job_.box_top()), bottom_(job_.box_bottom()), left_(job_.box_left()),
-          right_(job_.box_right()),
-          arena_(options.threads > 0 ? static_cast<int>(options.threads)
-                                     : tbb::task_arena::automatic) {
+          right_(job_.box_right()), arena_(options.threads > 0 ? static_cast<int>(options.threads)
+                                                               : tbb::task_arena::automatic) {
         // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval,
         // at even steps from FROM to TO, or one random time in each of m² even slots with
         // RANDJIT. Only worth it when something moves.
@@ -151,10 +150,9 @@ class JobRender {
         glm::dvec3 sum(0.0);
         for (uint32_t k = 0; k < timeSamples_; ++k) {
             double slot =
-                jitter_
-                    ? (k + random01(options_.seed, x, row, s * 64 + k, 0, SampleUse::Time)) /
-                          timeSamples_
-                    : double(k) / (timeSamples_ - 1);
+                jitter_ ? (k + random01(options_.seed, x, row, s * 64 + k, 0, SampleUse::Time)) /
+                              timeSamples_
+                        : double(k) / (timeSamples_ - 1);
             shader_.poseAt(timeFrom_ + slot * (timeTo_ - timeFrom_), scratch);
             Camera moved = cameraAt(scratch);
             sum += glm::dvec3(
@@ -168,9 +166,9 @@ class JobRender {
         forRows([&](uint32_t row, RayCounts& local) {
             double cy = double(job_.height()) - 1.0 - row;
             for (uint32_t x = left_; x <= right_; ++x) {
-                glm::dvec3 c =
-                    sample(x, row, 0, local, [&](const Camera& c) { return c.ray(x, cy); });
-                toBytes(Color(c), image.pixel(x, row));
+                glm::dvec3 colour = sample(x, row, 0, local,
+                                           [&](const Camera& camera) { return camera.ray(x, cy); });
+                toBytes(Color(colour), image.pixel(x, row));
             }
         });
     }

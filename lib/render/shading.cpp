@@ -176,10 +176,10 @@ Light Shader::lightAt(const Light& light, const ScenePose* pose) const {
         l.direction = a->rotation * light.direction;
         l.size = light.size * a->scale.x; // as the original: the radius follows size.x
     }
-    if (const ActorPose* a = pose->of(light.lookActor))
-        l.lookpoint = a->toWorld(light.lookpoint);
-    else if (const ActorPose* a = pose->of(light.actor))
-        l.lookpoint = a->toWorld(light.lookpoint);
+    if (const ActorPose* look = pose->of(light.lookActor))
+        l.lookpoint = look->toWorld(light.lookpoint);
+    else if (const ActorPose* moved = pose->of(light.actor))
+        l.lookpoint = moved->toWorld(light.lookpoint);
     glm::vec3 axis = l.lookpoint - l.position;
     float len = glm::length(axis);
     if (len > 0.0f) l.spotAxis = axis / len;

@@ -87,7 +87,7 @@ class Parser {
     Instruction& at(size_t i) { return prog_.code[i]; }
 
     struct NestingGuard {
-        explicit NestingGuard(Parser& p, const SourceLocation& where) : p(p) {
+        explicit NestingGuard(Parser& parser, const SourceLocation& where) : p(parser) {
             if (++p.nesting_ > kMaxNesting)
                 fail(11, "instructions or expressions nested too deeply", where);
         }

@@ -281,7 +281,7 @@ Effects effects(Kind kind, const Parameters& P) {
     case Kind::Bump:
         return {false, true, false};
     case Kind::Stars:
-        return {positive(7), false, true};
+        return {false, false, true}; // colour only
     case Kind::Fire:
         return {P[14] != 0.0f, false, true}; // adds a filter of up to 1 at the flames' top
     case Kind::Hurricane: {

@@ -116,10 +116,10 @@ TEST(OctreeTrace, RandomRaysFindTheSameNearestHitAsBruteForce) {
     uint64_t hits = 0;
     expectSameHits(
         {&g.bruteFast, &g.octreeFast}, rays,
-        [](size_t i, std::mt19937& rng) {
-            glm::vec3 o = test::randomInBox(rng, glm::vec3(i % 3 ? -1.3f : -6.0f),
+        [](size_t i, std::mt19937& random) {
+            glm::vec3 o = test::randomInBox(random, glm::vec3(i % 3 ? -1.3f : -6.0f),
                                             glm::vec3(i % 3 ? 1.3f : 6.0f));
-            glm::vec3 target = test::randomInBox(rng, glm::vec3(-1), glm::vec3(1));
+            glm::vec3 target = test::randomInBox(random, glm::vec3(-1), glm::vec3(1));
             glm::vec3 d = target - o;
             float l = glm::length(d);
             return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
@@ -140,9 +140,9 @@ TEST(OctreeTrace, EveryKernelGivesTheSameHits) {
 #endif
     EXPECT_EQ(g.octreeScalar.kernels(), Kernels::Portable);
     expectSameHits({&g.octreeFast, &g.octreeSse2, &g.octreeScalar, &g.bruteScalar},
-                   200'000 / kScale, [](size_t, std::mt19937& rng) {
-                       glm::vec3 o = test::randomInBox(rng, glm::vec3(-2), glm::vec3(2));
-                       return Ray{o, test::randomDirection(rng)};
+                   200'000 / kScale, [](size_t, std::mt19937& random) {
+                       glm::vec3 o = test::randomInBox(random, glm::vec3(-2), glm::vec3(2));
+                       return Ray{o, test::randomDirection(random)};
                    });
 }
 
@@ -325,9 +325,9 @@ TEST(OctreeTrace, RaysAlongCellPlanesAndThroughCornersMatchBruteForce) {
                            int axis = static_cast<int>(i / 4 % 3);
                            d[axis] = 0.0f;
                            d = glm::normalize(d);
-                           glm::vec3 o = test::randomInBox(r, root.lo, root.hi);
-                           o[axis] = corner[axis];
-                           return Ray{o, d};
+                           glm::vec3 from = test::randomInBox(r, root.lo, root.hi);
+                           from[axis] = corner[axis];
+                           return Ray{from, d};
                        }
                        case 1: { // along a cell edge: two components zero
                            glm::vec3 axis(0.0f);
@@ -337,8 +337,8 @@ TEST(OctreeTrace, RaysAlongCellPlanesAndThroughCornersMatchBruteForce) {
                        case 2: // from a corner
                            return Ray{corner, d};
                        default: { // through a corner from outside
-                           glm::vec3 o = corner - 3.0f * d;
-                           return Ray{o, glm::normalize(corner - o)};
+                           glm::vec3 from = corner - 3.0f * d;
+                           return Ray{from, glm::normalize(corner - from)};
                        }
                        }
                    });
@@ -416,10 +416,10 @@ TEST(OctreeTrace, RaysAtTrianglesOnCellPlanesMatchBruteForce) {
                 // From close by (the walk's widening is smallest), from outside the root and
                 // from far away (the origin's rounding is largest).
                 float reach = i % 4 == 3 ? 40.0f : i % 2 ? 0.05f : 1.5f;
-                glm::vec3 o = target + reach * (root.hi - root.lo) * test::randomDirection(r);
-                glm::vec3 d = target - o;
+                glm::vec3 from = target + reach * (root.hi - root.lo) * test::randomDirection(r);
+                glm::vec3 d = target - from;
                 float l = glm::length(d);
-                return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
+                return Ray{from, l > 0 ? d / l : glm::vec3(0, 0, 1)};
             },
             &hits);
         EXPECT_GT(hits, 250'000u / kScale) << "the rays aim at triangles";
@@ -514,11 +514,11 @@ TEST(OctreeTrace, SixteenAndThirtyTwoBitListsInOneGroupMatchBruteForce) {
     expectSameHits(
         {&geo.bruteFast, &geo.octreeFast, &geo.octreeSse2, &geo.octreeScalar}, 10'000 / kScale,
         [](size_t i, std::mt19937& r) {
-            glm::vec3 o = test::randomInBox(r, glm::vec3(i % 2 ? -0.6f : -3.0f),
-                                            glm::vec3(i % 2 ? 0.6f : 3.0f));
-            glm::vec3 d = test::randomInBox(r, glm::vec3(-0.5f), glm::vec3(0.5f)) - o;
+            glm::vec3 from = test::randomInBox(r, glm::vec3(i % 2 ? -0.6f : -3.0f),
+                                               glm::vec3(i % 2 ? 0.6f : 3.0f));
+            glm::vec3 d = test::randomInBox(r, glm::vec3(-0.5f), glm::vec3(0.5f)) - from;
             float l = glm::length(d);
-            return Ray{o, l > 0 ? d / l : glm::vec3(0, 0, 1)};
+            return Ray{from, l > 0 ? d / l : glm::vec3(0, 0, 1)};
         },
         &hits);
     EXPECT_GT(hits, 10'000u / kScale / 4) << "of the rays hit something";

@@ -88,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(Databases, Spd,
                                            SpdCase{"mount", 0.07}, SpdCase{"rings", 0.13},
                                            SpdCase{"teapot", 0.07}, SpdCase{"tetra", 0.06},
                                            SpdCase{"tree", 0.06}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 } // namespace
 } // namespace rs

@@ -287,7 +287,7 @@ INSTANTIATE_TEST_SUITE_P(Scripts, Original,
                                            OriginalCase{"simple", 0.0005, 0.6},
                                            OriginalCase{"brush", 0.0005, 0.5},
                                            OriginalCase{"attrtest", 0.02, 3.0}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 TEST(OriginalMarble, SameBackgroundAndColoursWithOurOwnNoise) {
     std::string shared = test::sharedDir();
