@@ -6,7 +6,7 @@
 namespace rs {
 
 namespace {
-// Texts are ours; the numbers and their meanings are RayStorm's (spec section 12).
+// Texts are ours; the numbers and their meanings are RayStorm's (docs/errors.md).
 constexpr std::array<std::pair<int, std::string_view>, 68> kTexts{{
     {1, "Not enough memory"},
     {2, "Limitations of demo version reached"},

@@ -1,12 +1,12 @@
 // math: RayStorm's rotation conventions, shared by every stage that turns an ALIGN vector
-// (Euler angles in degrees) into a rotation.
+// (Euler angles in degrees) into a rotation (docs/animation.md, "Rotations (ALIGN)").
 //
 // RayStorm writes points as row vectors (p' = p·M). Here everything is column-vector glm
 // (p' = M * p); alignRotation(a) is the column form of RayStorm's R(a) = Rx(a.x)·Ry(a.y)·Rz(a.z):
-// rotate about world x first, then y, then z, with the elementary senses of spec section 6.2
+// rotate about world x first, then y, then z, with the elementary senses that section gives
 // (Ry turns the opposite way to the usual right-handed Ry).
 //
-// How the stages use it (spec 6.4): texture and brush axes are the world axes rotated
+// How the stages use it (the same section): texture and brush axes are the world axes rotated
 // forward, x̂ = R·e_x, so texture space is t = Rᵀ·(w − POS); loaded objects are rotated by the
 // inverse, world = Rᵀ·object + POS.
 #pragma once
@@ -16,7 +16,7 @@
 
 namespace rs {
 
-// Column-vector matrices that do what spec 6.2 says the elementary rotations do to coordinates.
+// Column-vector matrices that do to coordinates what the doc's elementary rotations do.
 inline glm::dmat3 rotationX(double degrees) {
     double r = glm::radians(degrees), c = std::cos(r), s = std::sin(r);
     // y' = y c − z s, z' = y s + z c. glm matrices are indexed [column][row].

@@ -6,7 +6,7 @@ namespace rs {
 
 namespace {
 
-// The key that governs time t and the value it starts from (spec 6.1).
+// The key that governs time t and the value it starts from (docs/animation.md, "Tracks").
 struct Segment {
     const Key* key = nullptr;
     const Key* previous = nullptr; // the latest key that ended at or before t

@@ -1,11 +1,11 @@
-// math: actors (spec 6). An actor has three tracks of keys — position, alignment (Euler angles
-// in degrees), size — and moves whatever is bound to it rigidly: everything is defined in
-// world coordinates at time 0 and follows the actor's change since then.
+// math: actors (docs/animation.md). An actor has three tracks of keys — position, alignment
+// (Euler angles in degrees), size — and moves whatever is bound to it rigidly: everything is
+// defined in world coordinates at time 0 and follows the actor's change since then.
 //
-// A track's value at time t (spec 6.1): the key whose interval [from, to] contains t (the
-// most recently added if several), or else the key with the latest end at or before t. If t is
-// before that key's end, the value runs from the value of the latest key that ended at or
-// before t (held through any gap) to the key's value, over the key's interval; otherwise it is
+// A track's value at time t (docs/animation.md, "Tracks"): the key whose interval [from, to]
+// contains t (the most recently added if several), or else the key with the latest end at or before
+// t. If t is before that key's end, the value runs from the value of the latest key that ended at
+// or before t (held through any gap) to the key's value, over the key's interval; otherwise it is
 // the key's value. The first key of each track is the actor's initial value over [0, 0].
 //
 // SPLINE keys (promised by the 1.25 manual, never done by the original) run along a cubic

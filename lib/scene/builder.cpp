@@ -476,7 +476,8 @@ struct CommandTable {
                 World n = w;
                 n.background = c.color("BACK", n.background);
                 n.ambient = c.color("AMBIENT", n.ambient);
-                // RANDJIT can only be switched on; CLEANUP clears it (spec 1.3).
+                // RANDJIT can only be switched on; CLEANUP clears it (docs/language.md,
+                // "Scene and rendering").
                 if (c.flag("RANDJIT")) n.randomJitter = true;
                 n.fogLength = c.real("FOGLEN", n.fogLength);
                 if (n.fogLength < 0) fail("FOGLEN must not be negative", 0, c.item("FOGLEN"));
@@ -544,7 +545,8 @@ struct CommandTable {
                 job.right = static_cast<uint32_t>(right),
                 job.bottom = static_cast<uint32_t>(bottom);
                 job.quick = c.flag("QUICK");
-                // DEPTH, MINOBJECTS and HYPERSTEP persist to later renders (spec 1.3).
+                // DEPTH, MINOBJECTS and HYPERSTEP persist to later renders (docs/language.md,
+                // "Scene and rendering").
                 b.octreeDepth_ = static_cast<uint32_t>(depth);
                 if (c.has("DEPTH")) b.octreeDepthGiven_ = true;
                 b.minObjects_ = static_cast<uint32_t>(minObjects);

@@ -1,6 +1,6 @@
 // scene: the scene model. The builder fills it from the command stream; the scene file
 // writer turns it into the compiled file. Everything is in world coordinates, colours are
-// internal floats (1.0 = byte 255), defaults are RayStorm's (spec 1.3).
+// internal floats (1.0 = byte 255), defaults are RayStorm's (docs/language.md, "Commands").
 #pragma once
 
 #include "image/image.h"
@@ -115,7 +115,7 @@ struct Light {
     float falloff = 0.0f;
     glm::vec3 lookpoint{0.0f, 0.0f, 1.0f};
     // The original keeps 45° converted to radians when ANGLE is omitted and compares it as a
-    // cosine: the effective default cone is arccos(0.7854) ≈ 38.24° (spec 1.3).
+    // cosine: the effective default cone is arccos(0.7854) ≈ 38.24° (docs/compatibility.md).
     float cosAngle = 0.7854f;
     float falloffRadius = 1.0f;
     glm::vec3 direction{0.0f, 0.0f, 1.0f};

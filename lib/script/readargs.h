@@ -1,8 +1,8 @@
-// script: RayStorm's argument syntax (AmigaDOS ReadArgs rules, spec 1.2). A command string is
-// split into items; the items are matched against the command's template
-// ("POS/A,COLOR,SIZE,SHADOW/S,..."): keywords anywhere (`KEY value`, `KEY=value`), switches,
-// the rest positional in template order. Value formats (vectors, colours, numbers) are read
-// by the typed accessors.
+// script: RayStorm's argument syntax, the AmigaDOS ReadArgs rules (docs/language.md,
+// "Arguments (ReadArgs rules)"). A command string is split into items; the items are matched
+// against the command's template ("POS/A,COLOR,SIZE,SHADOW/S,..."): keywords anywhere
+// (`KEY value`, `KEY=value`), switches, the rest positional in template order. Value formats
+// (vectors, colours, numbers) are read by the typed accessors.
 #pragma once
 
 #include "base/numbers.h"
