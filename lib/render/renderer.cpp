@@ -17,8 +17,9 @@ namespace rs::render {
 
 namespace {
 
-// The contrast test of spec 4.2 on the 5-pixel cross around (x, y) of the first pass: in any
-// channel, (max − min)/(max + min) above that channel's threshold.
+// The contrast test of docs/sampling.md, "Adaptive supersampling (ANTIALIAS)", on the 5-pixel cross
+// around (x, y) of the first pass: in any channel, (max − min)/(max + min) above that channel's
+// threshold.
 bool highContrast(const Image& first, uint32_t x, uint32_t y, const glm::vec3& threshold) {
     const uint8_t* cross[5] = {first.pixel(x, y), first.pixel(x - 1, y), first.pixel(x + 1, y),
                                first.pixel(x, y - 1), first.pixel(x, y + 1)};
@@ -50,15 +51,15 @@ class JobRender {
           right_(job_.box_right()),
           arena_(options.threads > 0 ? static_cast<int>(options.threads)
                                      : tbb::task_arena::automatic) {
-        // Motion blur (spec 4.5): DISTRIB SAMPLES m gives m² times over the shutter interval,
-        // at even steps from FROM to TO, or one random time in each of m² even slots with
-        // RANDJIT. Only worth it when something moves.
+        // Motion blur (docs/animation.md, "Motion blur"): DISTRIB SAMPLES m gives m² times over the
+        // shutter interval, at even steps from FROM to TO, or one random time in each of m² even
+        // slots with RANDJIT. Only worth it when something moves.
         timeSamples_ = job_.distrib_samples() * job_.distrib_samples();
         blur_ = timeSamples_ > 1 && timeTo_ > timeFrom_ && shader_.hasActors();
         shader_.poseAt(timeFrom_, staticPose_);
         staticCamera_ = cameraAt(staticPose_);
-        // Depth of field needs the sub-rays of antialiasing (spec 4.4); a reference always has
-        // them.
+        // Depth of field needs the sub-rays of antialiasing (docs/sampling.md, "Depth of
+        // field"); a reference always has them.
         aperture_ = cam_.aperture();
         lens_ = aperture_ > 0.0 && (n_ > 1 || reference_);
         jitter_ = job_.world()->random_jitter() || reference_;
@@ -175,10 +176,10 @@ class JobRender {
         });
     }
 
-    // Which pixels get n×n sub-rays (spec 4.2): every one with depth of field or for a
-    // reference; else the box's first and last rows and columns, and every pixel whose cross
-    // has high contrast together with its four neighbours. The test reads the first pass only,
-    // so the choice does not depend on the order of work.
+    // Which pixels get n×n sub-rays (docs/sampling.md, "Adaptive supersampling (ANTIALIAS)"): every
+    // one with depth of field or for a reference; else the box's first and last rows and columns,
+    // and every pixel whose cross has high contrast together with its four neighbours. The test
+    // reads the first pass only, so the choice does not depend on the order of work.
     std::vector<uint8_t> supersampledPixels(const Image& image) const {
         std::vector<uint8_t> marked(size_t{job_.width()} * job_.height(), 0);
         if (n_ <= 1) return marked;

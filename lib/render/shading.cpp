@@ -200,8 +200,8 @@ Color Shader::backdropAt(PixelPosition pixel) const {
     return texture::sampleBrush(b, at, false);
 }
 
-// The latitude-longitude map of spec 3.7: +y is the top row, the seam on +x, bilinear with
-// wrap-around.
+// The latitude-longitude map of docs/shading.md, "Reflection map": +y is the top row, the seam
+// on +x, bilinear with wrap-around.
 Color Shader::environment(const glm::vec3& d) const {
     const texture::BrushImageView& m = world_.reflectionMap;
     if (!m.pixels) return world_.background;

@@ -1,5 +1,5 @@
-// render: RayStorm's shading model (spec 3): ambient, diffuse and Phong specular from every
-// light with coloured shadows through transparent objects, translucency, reflection,
+// render: RayStorm's shading model (docs/shading.md): ambient, diffuse and Phong specular from
+// every light with coloured shadows through transparent objects, translucency, reflection,
 // refraction with object fog, global fog, BRIGHT surfaces and QUICK mode.
 #pragma once
 
@@ -203,8 +203,9 @@ class Shader {
     bool shortcuts_;
 };
 
-// RayStorm's conversion of a colour to bytes (spec 3.9): per channel in the order r, g, b,
-// a channel above 255 scales all three down by the same factor; then truncation.
+// RayStorm's conversion of a colour to bytes (docs/shading.md, "Colour to bytes"): per channel
+// in the order r, g, b, a channel above 255 scales all three down by the same factor; then
+// truncation.
 void toBytes(const Color& c, uint8_t out[3]);
 
 } // namespace rs::render
