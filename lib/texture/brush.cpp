@@ -61,7 +61,8 @@ std::optional<Unflipped> cylindrical(const glm::dvec3& q, const glm::dvec3& s, b
         if (q.y > s.y || q.y < 0.0) return std::nullopt;
         v = 1.0 - q.y / s.y;
     }
-    // On the axis the cosine is 0/0; the spec's "out of range" answer 0.5 covers that too.
+    // On the axis the cosine is 0/0; the "out of range" answer 0.5 covers that too
+    // (docs/textures.md, "Brush coordinates").
     double cosine = q.x / std::sqrt(q.x * q.x + q.z * q.z);
     double u = cosine >= -1.0 && cosine <= 1.0 ? std::acos(cosine) / kTwoPi : 0.5;
     if (q.z > 0.0) u = 1.0 - u;

@@ -1,15 +1,17 @@
-// texture: brush (image map) mapping and its effect on the surface (spec 9). The image comes in
-// as a view, so this code does not depend on the image library.
+// texture: brush (image map) mapping and its effect on the surface (docs/textures.md,
+// "Brush coordinates"). The image comes in as a view, so this code does not depend on the image
+// library.
 //
-// Image coordinates: U (0 = left column) and V (0 = top row) in [0, 1], after the spec's
-// U = 1 − u₀ flip; column X = ⌊U·width⌋, row Y = ⌊V·height⌋, fractions fx, fy. U = 1 (or V = 1)
-// exactly is kept inside the image as X = width − 1 with fx = 1, so a plain lookup reads the
-// last column and SOFT blends fully into the wrapped-around neighbour, as it does just below 1.
+// Image coordinates: U (0 = left column) and V (0 = top row) in [0, 1], after the doc's U = 1 − u
+// flip; column X = ⌊U·width⌋, row Y = ⌊V·height⌋, fractions fx, fy. U = 1 (or V = 1) exactly is
+// kept inside the image as X = width − 1 with fx = 1, so a plain lookup reads the last column and
+// SOFT blends fully into the wrapped-around neighbour, as it does just below 1.
 //
-// Decisions where the spec leaves room:
+// Decisions of ours (stated in docs/textures.md):
 // * frac(x) = x − ⌊x⌋, so REPEAT tiles continue seamlessly across the axes' origin and
 //   MIRROR's odd tiles are those with odd ⌊q/s⌋ (negative tiles included).
-// * ALTITUDE always samples the red channel bilinearly (spec 9.2 gives no nearest variant).
+// * ALTITUDE samples the red channel bilinearly, with or without SOFT (no nearest variant is
+//   defined).
 // * Images with 1 or 2 channels are grey (+ alpha); with 3 or 4 the first three are RGB.
 //   Alpha is never used.
 #pragma once
@@ -44,7 +46,7 @@ struct BrushImageView {
     const std::uint8_t* pixels = nullptr;
 };
 
-// (U, V) for a world hit point, or nullopt where the brush does not apply (spec 9.1).
+// (U, V) for a world hit point, or nullopt where the brush does not apply (docs/textures.md).
 std::optional<glm::dvec2> brushCoordinates(const Brush& brush, const glm::vec3& hitWorld);
 
 // (U, V) from an object's interpolated mapping coordinates (u, v) (3DS): REPEAT takes frac
@@ -67,7 +69,7 @@ glm::vec3 sampleBrush(const BrushImageView& image, const PixelPosition& at, bool
 // (wrapping).
 glm::dvec2 altitudeSlope(const BrushImageView& image, const PixelPosition& at);
 
-// What each type changes (spec 9.2), c = the sample:
+// What each type changes (docs/textures.md, "Brushes (BRUSH)"), c = the sample:
 //   COLOR     diffuse := c
 //   REFLECT   reflect := c, then diffuse := diffuse ⊙ (1 − reflect)
 //   FILTER    transpar := c, difftrans := c, then diffuse := diffuse ⊙ (1 − transpar)

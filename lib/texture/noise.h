@@ -1,12 +1,12 @@
-// texture: lattice value-gradient noise (spec 8.2) shared by the wood, marble, bump, fire and
-// hurricane textures and by hypertextures.
+// texture: lattice value-gradient noise (docs/textures.md, "The noise") shared by the wood,
+// marble, bump, fire and hurricane textures and by hypertextures.
 //
-// Structure as the spec gives it: shift by +10^6, integer lattice, a 4096-entry permutation
-// hash H[H[H[x] ^ y] ^ z] & 255, a coefficient table R, s-curve weights f²(3 − 2f) and per
-// corner the term R[m]/2 + R[m+1]·dx + R[m+2]·dy + R[m+3]·dz. The two tables are our own,
-// generated at compile time by a fixed xorshift64* generator (noise.cpp), so they are the same
-// on every machine. noise() and dnoise() use only IEEE +, −, × and floor, so their results are
-// bit-identical wherever doubles are IEEE and contraction is off (-ffp-contract=off).
+// Structure as that section gives it: shift by +10^6, integer lattice, a 4096-entry permutation
+// hash H[H[H[x] ^ y] ^ z] & 255, a coefficient table R, s-curve weights f²(3 − 2f) and per corner
+// the term R[m]/2 + R[m+1]·dx + R[m+2]·dy + R[m+3]·dz. The two tables are our own, generated at
+// compile time by a fixed xorshift64* generator (noise.cpp), so they are the same on every machine.
+// noise() and dnoise() use only IEEE +, −, × and floor, so their results are bit-identical wherever
+// doubles are IEEE and contraction is off (-ffp-contract=off).
 #pragma once
 
 #include <cstdint>

@@ -43,7 +43,7 @@ int octaveCount(float v) {
     return v >= static_cast<float>(kMaxNoiseOctaves) ? kMaxNoiseOctaves : static_cast<int>(v);
 }
 
-glm::dvec3 colourAt(const Parameters& p, int slot) { // slot is 1-based, as in the spec
+glm::dvec3 colourAt(const Parameters& p, int slot) { // slot is 1-based, as in docs/textures.md
     return glm::dvec3(p[slot - 1], p[slot], p[slot + 1]) / 255.0;
 }
 

@@ -1,10 +1,11 @@
-// texture: the built-in Imagine textures that IMTEXTURE selects by file name (spec 8.1, plus
-// the native hurricane of 8.3), the noise they use (noise.h) and brush mapping (brush.h).
+// texture: the built-in Imagine textures that IMTEXTURE selects by file name (docs/textures.md,
+// the native hurricane included), the noise they use (noise.h) and brush mapping (brush.h).
 // Pure functions of their arguments; apply() allocates nothing and may run on any thread.
 //
-// How a texture sees the hit (spec 8.1): h = ((H − pos)·x̂, (H − pos)·ŷ, (H − pos)·ẑ) relative
-// to the texture axes, not divided by the axis lengths; most textures then use p = h ⊘ size.
-// Colour parameters are typed 0..255 and divided by 255 where used.
+// How a texture sees the hit (docs/textures.md, "How a texture sees the hit point"):
+// h = ((H − pos)·x̂, (H − pos)·ŷ, (H − pos)·ẑ) relative to the texture axes, not divided by the
+// axis lengths; most textures then use p = h ⊘ size. Colour parameters are typed 0..255 and
+// divided by 255 where used.
 //
 // Parameters (Pk as in IMTEXTURE P1..P16; unlisted slots are unused and default to 0):
 //   checker   9  P1-3 colour, P4-6 reflect, P7-9 filter (all 0). Odd cells of
@@ -18,7 +19,7 @@
 //   marble    10 P1-3 colour (0,0,255), P4-6 reflect, P7-9 filter (0), P10 octaves (7).
 //                w = 1 − Turb(p, P10).
 //   bump      3  P1-3 amplitude along x, y, z (1,1,1). N += DNoise(p) ⊙ P1-3, renormalised.
-//   stars     4  P1-3 colour (255,255,255), P4 density (0.01). Colour where the spec's hash
+//   stars     4  P1-3 colour (255,255,255), P4 density (0.01). Colour where the doc's hash
 //                of p is < P4; evaluated in double-double, because in plain double its
 //                fractional part is quantised to eighths (density 0.01 would give 12 %).
 //   fire      15 P1 chaos scale (1), P2 chaos offset (0), P3 octaves (3), P4 flame height
@@ -68,7 +69,8 @@ struct TextureAxes {
     glm::vec3 size{32.0f, 32.0f, 32.0f};
 };
 
-// Axes = world axes rotated forward by alignRotation(ALIGN) (spec 6.4): x̂ = R·e_x, ...
+// Axes = world axes rotated forward by alignRotation(ALIGN): x̂ = R·e_x, ...
+// (docs/animation.md, "Rotations (ALIGN)").
 TextureAxes axesFromAlign(glm::vec3 pos, glm::vec3 alignDegrees, glm::vec3 size);
 
 // h: the hit point relative to the axes, not divided by the lengths.
