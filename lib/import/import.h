@@ -1,25 +1,26 @@
-// import: reads the object files LOADOBJ names (Imagine TDDD, 3D Studio .3ds, Haines NFF) into
-// an importer-neutral ImportedObject that is already placed in RayStorm's world (spec 1.3, 10.1,
-// 10.2, 10.4). It owns no scene state; the scene builder translates the result into the scene
-// model (surfaces, triangles, spheres, planes) and raises RayStorm's warnings and errors.
+// import: reads the object files LOADOBJ names (Imagine TDDD, 3D Studio .3ds, Haines NFF) into an
+// importer-neutral ImportedObject that is already placed in RayStorm's world (docs/objects.md). It
+// owns no scene state; the scene builder translates the result into the scene model (surfaces,
+// triangles, spheres, planes) and raises RayStorm's warnings and errors.
 //
 // World conventions. RayStorm's world is left-handed, +x right, +y up, +z away from the viewer
-// (spec 5.2). Every point, direction and size below is in that world, after the LOADOBJ
-// placement:
+// (docs/language.md, "Coordinates"). Every point, direction and size below is in that world, after
+// the LOADOBJ placement:
 //   * TDDD: file (x, y, z) becomes (x, z, y) (Imagine is z-up); points are placed by
 //     world = s ⊙ (Rᵀ·(x − F)) + s ⊙ F + p, where R = alignRotation(ALIGN) (lib/math/align.h),
-//     s = SCALE, p = POS and F = the first POSI of the file (the pivot, spec 10.1).
-//   * 3DS: no axis swap, no pivot: world = s ⊙ (Rᵀ·x) + p (spec 10.2).
+//     s = SCALE, p = POS and F = the first POSI of the file (the pivot; docs/objects.md,
+//     "Placement").
+//   * 3DS: no axis swap, no pivot: world = s ⊙ (Rᵀ·x) + p.
 //   * NFF: right-handed; (x, y, z) becomes (x, z, y) like TDDD (a mirror, so the SPD scenes,
 //     which are z-up and right-handed, look from their own camera as in their reference
 //     renders), then placed like 3DS. Camera and lights are placed the same way.
 // Directions (axes, normals) are rotated by Rᵀ; normals use the inverse transpose of the
 // placement so non-uniform SCALE keeps them perpendicular.
 //
-// Triangle winding: for TDDD and NFF, (v1 − v0) × (v2 − v0) points to the outside / front side
-// of the file's surface in world coordinates. For 3DS the vertex order is (a, c, b) as the
-// original loader stored it (spec 10.2); with no axis swap this points that cross product to
-// the back side. RayStorm shades both sides, so only code that relies on the sense cares.
+// Triangle winding: for TDDD and NFF, (v1 − v0) × (v2 − v0) points to the outside / front side of
+// the file's surface in world coordinates. For 3DS the vertex order is (a, c, b) as the original
+// loader stored it (docs/objects.md, "Placement"); with no axis swap this points that cross product
+// to the back side. RayStorm shades both sides, so only code that relies on the sense cares.
 #pragma once
 
 #include "base/expected.h"
@@ -42,8 +43,8 @@ struct Placement {
     glm::dvec3 scale{1.0};
 };
 
-// RayStorm's surface model with its renderer defaults (spec 1.3); colours are internal floats
-// (1.0 = byte 255).
+// RayStorm's surface model with its renderer defaults (docs/language.md, "Surfaces"); colours
+// are internal floats (1.0 = byte 255).
 struct SurfaceAttributes {
     glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
     glm::vec3 difftrans{0.0f}, spectrans{1.0f};
@@ -67,19 +68,19 @@ struct TextureRef {
     glm::vec3 size{1.0f};
 };
 
-// What a brush sample changes (spec 9.2). Reflection is Imagine's environment-reflection brush
-// (TDDD type 4); the original kept it internally but the renderer gives it no meaning the script
-// can reach, so the scene builder should warn and skip it.
+// What a brush sample changes (docs/textures.md, "Brushes (BRUSH)"). Reflection is Imagine's
+// environment-reflection brush (TDDD type 4); the original kept it internally but the renderer
+// gives it no meaning the script can reach, so the scene builder should warn and skip it.
 enum class BrushType { Color, Reflect, Filter, Altitude, Specular, Reflection };
 enum class BrushWrap { Flat, WrapX, WrapY, WrapXY };
 
-// An image map from a TDDD BRS3/BRS4 chunk, mapped to RayStorm's brush model (spec 9.1, 10.1).
-// Decisions (the original mixes up its two words, spec 10.1 quirks; we implement the intended
-// meaning): `type` comes from the type word; `wrap`, `repeat` and `mirror` from the wrap word
-// (bit 0 WrapX, bit 1 WrapY, both WrapXY, bit 3 repeat, bit 4 mirror); the axis treatment is
-// chosen by the wrap mode. Flat: axes swizzled like AXIS, size halved and the position moved
-// from Imagine's corner to the brush centre. Wrapped: axes swizzled like AXIS, then each turned
-// by 90° about y, v := (−v.z, v.y, v.x). The raw words are kept for dumps.
+// An image map from a TDDD BRS3/BRS4 chunk, mapped to RayStorm's brush model (docs/objects.md,
+// "Surfaces"). Decisions (the original mixes up its two words; we implement the intended meaning,
+// docs/compatibility.md): `type` comes from the type word; `wrap`, `repeat` and `mirror` from the
+// wrap word (bit 0 WrapX, bit 1 WrapY, both WrapXY, bit 3 repeat, bit 4 mirror); the axis treatment
+// is chosen by the wrap mode. Flat: axes swizzled like AXIS, size halved and the position moved
+// from Imagine's corner to the brush centre. Wrapped: axes swizzled like AXIS, then each turned by
+// 90° about y, v := (−v.z, v.y, v.x). The raw words are kept for dumps.
 struct BrushRef {
     std::string file;
     BrushType type = BrushType::Color;
@@ -189,12 +190,13 @@ std::optional<Format> detectFormat(std::span<const uint8_t> firstBytes);
 // the binary formats, "<file>:<line>:<col>: ..." for NFF; code 18 (error reading object) for a
 // malformed file, 21 (unknown object format) for one no importer recognises.
 //
-// Decisions where the spec leaves room (details beside each importer):
+// Decisions of ours (docs/objects.md; those that differ from the original are in
+// docs/compatibility.md; details beside each importer):
 //   * TDDD FOGL: the intended value/65536 is used, not the original's float-bit-pattern quirk.
 //     An object with fog takes COLR as its transparency colour wherever FOGL stands in the DESC.
 //   * TDDD spheres and ground planes get the full placement like mesh points (the original
-//     only scaled them, spec 10.1 quirk); texture positions use the mesh-point pivot F (the
-//     original used s ⊙ F; identical when SCALE = 1).
+//     only scaled them); texture positions use the mesh-point pivot F (the original used s ⊙ F;
+//     identical when SCALE = 1).
 //   * TDDD per-face CLST/RLST/TLST: faces with the same differing values share one surface copy
 //     (the original made one copy per face; the rendering is the same).
 //   * Smoothing: one normal per crease region at each vertex (TDDD: faces joined across

@@ -20,7 +20,7 @@ struct SourceFace {
 
 enum class SmoothingRule {
     // A point's normal for a face averages the faces reached around the point across edges that
-    // are not sharp (TDDD EFLG, spec 10.1).
+    // are not sharp (TDDD EFLG; docs/objects.md, "Normals").
     SharpEdges,
     // ... averages the faces at the point that share a smoothing-group bit; group 0 is flat (3DS).
     SmoothingGroups,

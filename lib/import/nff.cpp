@@ -1,5 +1,5 @@
-// Eric Haines' Neutral File Format as the Standard Procedural Databases write it (spec 10.4 names
-// the format; the entities are those of Haines' NFF description).
+// Eric Haines' Neutral File Format as the Standard Procedural Databases write it
+// (docs/objects.md; the entities are those of Haines' NFF description).
 //
 // Coordinates. NFF is right-handed and the SPD scenes are z-up; RayStorm is left-handed and
 // y-up. Swapping y and z is a mirror, so it turns one handedness into the other: seen from the

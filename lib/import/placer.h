@@ -1,4 +1,5 @@
-// import (internal): the LOADOBJ placement of spec 10.1, shared by every importer.
+// import (internal): the LOADOBJ placement (docs/objects.md, "Placement"), shared by every
+// importer.
 #pragma once
 
 #include "import/import.h"

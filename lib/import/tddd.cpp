@@ -1,5 +1,5 @@
-// Imagine TDDD objects (spec 10.1; the layout of /work/shared/data/tddd/README.md, written from
-// the public Imagine 3.0 object format description).
+// Imagine TDDD objects (docs/objects.md; the layout of /work/shared/data/tddd/README.md,
+// written from the public Imagine 3.0 object format description).
 //
 // The file is read in two passes: the chunk walk collects every DESC as stored, then the objects
 // are converted and placed, because the pivot is the first POSI of the whole file.
@@ -63,7 +63,7 @@ struct Desc {
     std::vector<RawBrush> brushes;
 };
 
-// Imagine is z-up; RayStorm is y-up (spec 10.1).
+// Imagine is z-up; RayStorm is y-up (docs/objects.md, "Placement").
 glm::dvec3 toWorldAxes(const glm::dvec3& v) {
     return {v.x, v.z, v.y};
 }

@@ -1,4 +1,4 @@
-// 3D Studio .3ds meshes and materials (spec 10.2; the public 3DS chunk list).
+// 3D Studio .3ds meshes and materials (docs/objects.md; the public 3DS chunk list).
 //
 // Read: 4D4D main → 3D3D editor → AFFF materials (A000 name, A010/A020/A030 colours, A040
 // shininess, A050 transparency) and 4000 named objects → 4100 triangle meshes (4110 points, 4120
@@ -221,7 +221,7 @@ Expected<void> ThreeDsReader::material(const Chunk& c) {
 
 uint32_t ThreeDsReader::defaultSurface() {
     if (!default_) {
-        // What the original gave faces without a material (spec 10.2).
+        // What the original gave faces without a material (docs/objects.md, "Surfaces").
         Surface s;
         s.name = "default";
         s.attributes.diffuse = glm::vec3(0.9f);
