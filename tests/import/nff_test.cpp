@@ -143,7 +143,7 @@ TEST(NffSpd, MaterialMapping) {
 
 // The picture from the file's own camera must not be mirrored: a point to the right of the
 // view in NFF's right-handed frame (direction × up) lands on the right of RayStorm's image
-// (−I with I = d̂ × up, spec 5.1), and "up" stays up.
+// (−I with I = d̂ × up; docs/shading.md, "Camera"), and "up" stays up.
 TEST(NffSpd, HandednessKeepsThePictureUnmirrored) {
     RS_READ_SHARED_OR_SKIP(bytes, "data/nff/spd_small/balls_s2.nff");
     auto r = importBytes(bytes, "balls_s2.nff");

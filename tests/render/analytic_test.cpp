@@ -1,5 +1,5 @@
-// Rendered pixels against values computed here from the spec's formulas: the camera (5.1), the
-// shading model (3) and fog (3.7), independently of the renderer's code.
+// Rendered pixels against values computed here from the formulas of docs/shading.md: the camera,
+// the shading model and global fog, independently of the renderer's code.
 #include "spec_camera.h"
 #include "test_support.h"
 
@@ -203,7 +203,7 @@ STARTRENDER
 
 TEST(Analytic, SpotConeEdgeAndSoftFalloff) {
     // A spot straight down onto a floor: lit exactly inside its half-angle; with FALLOFFRADIUS
-    // the edge fades with the smoothstep of spec 3.5, in cosine space.
+    // the edge fades with the smoothstep of docs/shading.md, "Spot lights", in cosine space.
     const uint32_t w = 100, h = 100;
     const double angle = 25, radius = 0.4;
     for (double falloff : {1.0, radius}) {

@@ -25,7 +25,8 @@ Image renderAt(const std::string& script, std::optional<double> from = {},
     return render::renderJob(file->root(), 0, options, stats);
 }
 
-// Where spec 5.1's camera puts a point: camera coordinates (x right, y up from the bottom).
+// Where the camera of docs/shading.md puts a point: camera coordinates (x right, y up from the
+// bottom).
 glm::dvec2 project(dvec3 eye, dvec3 look, dvec3 up, double fx, double fy, int w, int h, dvec3 p) {
     return test::SpecCamera(eye, look, up, fx, fy, w, h).project(p);
 }

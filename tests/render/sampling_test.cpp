@@ -47,7 +47,7 @@ std::string edgeScene(int samples, double edgeX) {
 TEST(Antialias, EdgePixelsConvergeToTheFilteredCoverage) {
     const double step = 2 * 10 * std::tan(glm::radians(10.0)) / 40; // wall units per pixel
     const double width = 1.3;
-    // The filter of spec 4.2 integrated exactly: a gaussian (σ = 1 px) over a W×W box.
+    // The filter of docs/sampling.md integrated exactly: a gaussian (σ = 1 px) over a W×W box.
     auto coverage = [&](double x, double edge) {
         double lo = x - width / 2, hi = std::min(x + width / 2, edge);
         if (hi <= lo) return 0.0;
@@ -76,7 +76,7 @@ TEST(Antialias, EdgePixelsConvergeToTheFilteredCoverage) {
     EXPECT_LE(rms.back(), 12.0);
 }
 
-// The rule of spec 4.2, applied here to the first pass (an ANTIALIAS 1 render, which is the
+// The rule of docs/sampling.md, applied here to the first pass (an ANTIALIAS 1 render, which is the
 // same first pass): box edges, and every high-contrast cross with its four neighbours.
 TEST(Antialias, SupersamplesExactlyThePixelsTheContrastTestPicks) {
     std::string scene =
@@ -195,9 +195,9 @@ TEST(SoftShadow, PenumbraOfASphereLightBehindADiskMatchesTheGeometry) {
     EXPECT_LE(partial, 1);
 }
 
-// A white/black edge on a wall at distance D, camera focused at F, square lens of half-size A:
-// each wall point blurs over A·|1 − D/F| world units either side (spec 4.4 geometry), so the
-// edge becomes a ramp of that half-width.
+// A white/black edge on a wall at distance D, camera focused at F, square lens of half-size A: each
+// wall point blurs over A·|1 − D/F| world units either side (docs/sampling.md, "Depth of field"),
+// so the edge becomes a ramp of that half-width.
 double rampHalfWidthPixels(double wallDistance, double aperture) {
     char buf[900];
     std::snprintf(

@@ -1,5 +1,6 @@
-// Textures, brushes, the backdrop and the reflection map as rendered, against the spec's
-// formulas, and the original renderer's own pictures of scripts that use them.
+// Textures, brushes, the backdrop and the reflection map as rendered, against the formulas of
+// docs/textures.md and docs/shading.md, and the original renderer's own pictures of scripts that
+// use them.
 #include "base/files.h"
 #include "image/compare.h"
 #include "prerequisites.h"
@@ -108,7 +109,8 @@ STARTRENDER
         for (uint32_t x = 0; x < 100; ++x) {
             dvec3 d = cam.direction(x, y);
             dvec3 q = cam.eye + (10 / d.z) * d - dvec3(0.3, -0.2, 0);
-            // spec 9.1 FLAT without REPEAT: u0 = 1 − (q.x + s.x)/(2 s.x), U = 1 − u0.
+            // FLAT without REPEAT (docs/textures.md, "Brush coordinates"):
+            // U = (q.x + s.x)/(2 s.x), V = 1 − (q.y + s.y)/(2 s.y).
             double u = (q.x + 2) / 4, v = 1 - (q.y + 1.5) / 3;
             double fu = u * pic.width, fv = v * pic.height;
             if (std::abs(fu - std::round(fu)) < 0.05 || std::abs(fv - std::round(fv)) < 0.05)
@@ -150,7 +152,8 @@ TRANSPAR )";
     SpecCamera cam({0, 0, -10}, {0, 0, 0}, {0, 1, 0}, 45, 45, 100, 80);
     for (uint32_t y = 0; y < 80; ++y)
         for (uint32_t x = 0; x < 100; ++x) {
-            // The backdrop is scaled nearest-neighbour to the picture size (spec 3.7).
+            // The backdrop is scaled nearest-neighbour to the picture size (docs/shading.md,
+            // "Backdrop").
             const uint8_t* b = pic.pixel(x * 50 / 100, y * 20 / 80);
             EXPECT_LE(channelError(clear, x, y, b), 1)
                 << "a clear sphere shows the backdrop as it is";

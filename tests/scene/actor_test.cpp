@@ -1,4 +1,4 @@
-// Actor tracks (spec 6.1) and the actor commands.
+// Actor tracks (docs/animation.md, "Tracks") and the actor commands.
 #include "base/error_codes.h"
 #include "compiler/compiler.h"
 #include "math/keyframes.h"
@@ -18,7 +18,7 @@ double at(const std::vector<Key>& track, double t) {
     return trackValue(track, t).x;
 }
 
-// The rule of spec 6.1, written again here from its text, for random tracks.
+// The rule of docs/animation.md, "Tracks", written again here from its text, for random tracks.
 double specRule(const std::vector<Key>& track, double t) {
     const Key* e = nullptr;
     for (const Key& k : track)
@@ -110,7 +110,8 @@ TEST(ActorMotion, MovesRigidlyAboutTheActorsPosition) {
     std::vector<Key> size{{0, 0, {1, 1, 1}, false}, {0, 2, {2, 2, 2}, false}};
     ActorMotion m = actorMotion(position, alignment, size, 2.0);
     // A point one unit above the actor at time 0 ends up two units (size 2), turned by Rz(90),
-    // from the actor's new position (3,0,0). Rz(90) turns +y into −x (spec 6.2).
+    // from the actor's new position (3,0,0). Rz(90) turns +y into −x
+    // (docs/animation.md, "Rotations (ALIGN)").
     glm::dvec3 p = m.linear * glm::dvec3(1, 1, 0) + m.translation;
     EXPECT_NEAR(p.x, 1, 1e-12);
     EXPECT_NEAR(p.y, 0, 1e-12);

@@ -1,5 +1,5 @@
-// The camera of spec 5.1, rederived for tests independently of the renderer: the ray through
-// a pixel, and where a point lands in the picture.
+// The camera of docs/shading.md, "Camera", rederived for tests independently of the renderer: the
+// ray through a pixel, and where a point lands in the picture.
 #pragma once
 
 #include <cmath>

@@ -27,7 +27,8 @@ class Points {
     std::uint32_t state_;
 };
 
-// Spec 8.2 written out corner by corner, with the library's tables.
+// Noise as docs/textures.md, "The noise", gives it, written out corner by corner, with the
+// library's tables.
 double referenceNoise(glm::dvec3 v, int offset) {
     auto H = noisePermutation();
     auto R = noiseCoefficients();
@@ -186,7 +187,8 @@ TEST(DNoise, IsThreeNoisesWithCoefficientOffsetsZeroFourEight) {
 }
 
 TEST(DNoise, IsNotTheGradientOfNoise) {
-    // Spec 8.2: separate coefficient sets, so a finite-difference check must not hold.
+    // Separate coefficient sets (docs/textures.md, "The noise"), so a finite-difference check
+    // must not hold.
     glm::dvec3 v(0.37, 1.61, -2.2);
     const double step = 1e-6;
     double gx =

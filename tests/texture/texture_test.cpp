@@ -173,7 +173,8 @@ TEST(TextureAxesTest, ModuleDefaults) {
 
 TEST(TextureAxesTest, AlignRotatesTheAxesForward) {
     auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-6f; };
-    // Spec 6.2: Rz maps x to (cos, sin), so ALIGN <0,0,90> turns x̂ onto world y.
+    // Rz maps x to (cos, sin) (docs/animation.md, "Rotations (ALIGN)"), so ALIGN <0,0,90> turns
+    // x̂ onto world y.
     TextureAxes z90 = axesFromAlign({1, 2, 3}, {0, 0, 90}, {4, 5, 6});
     EXPECT_TRUE(near(z90.x, {0, 1, 0}));
     EXPECT_TRUE(near(z90.y, {-1, 0, 0}));
@@ -445,7 +446,7 @@ TEST(Fire, UsesItsParameters) {
     }
 }
 
-// Spec 8.3 written out, on p = h ⊘ size.
+// The hurricane of docs/textures.md written out, on p = h ⊘ size.
 struct HurricaneExpectation {
     bool changes;
     double a;
