@@ -129,9 +129,9 @@ TraceTimes traceOurs(const fb::Scene& scene, const RaySet& rays, unsigned thread
                 tbb::blocked_range<size_t>(0, rays.shadow.size(), 256), [&](const auto& range) {
                     render::TraceCounters c;
                     for (size_t i = range.begin(); i != range.end(); ++i)
-                        blocked[i] = geometry.occluded(toRay(rays.shadow[i]), 0.0f,
-                                                       rays.shadow[i].tMax, {}, {},
-                                                       c) == render::Occlusion::Blocked;
+                        blocked[i] =
+                            geometry.occluded(toRay(rays.shadow[i]), 0.0f, rays.shadow[i].tMax, {},
+                                              {}, c) == render::Occlusion::Blocked;
                 });
         });
         double t2 = now();
@@ -271,8 +271,7 @@ class Bench {
         std::string info = "depth " + std::to_string(stats.depth) + ", " +
                            fmt(stats.refsPerPrimitive) + " refs/prim, " +
                            std::to_string(stats.cells) + " cells, file " +
-                           fmt(bytes.size() / 1e6, 1) + " MB, written in " + fmt(writing, 3) +
-                           " s";
+                           fmt(bytes.size() / 1e6, 1) + " MB, written in " + fmt(writing, 3) + " s";
 
         ChildResult baseline = run({o_.self, "--child", "rays-only", "--rays", raysPath}, dir_,
                                    dir_ + "/" + b.name + ".baseline.log");

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     app.add_option("--threads", o.threads, "Render with this many threads (default: every core)")
         ->check(CLI::PositiveNumber);
     app.add_flag("-q,--quiet", o.quiet, "No progress line");
-    app.add_flag("--stats", o.stats, "Print rays traced by kind, time and rays per second on stderr");
+    app.add_flag("--stats", o.stats,
+                 "Print rays traced by kind, time and rays per second on stderr");
     app.add_option("--seed", o.seed,
                    "Key every random number (RANDJIT, references) with this seed (default 0)");
     app.add_option("--antialias", o.antialias,

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstring>
 #include <png.h>
-#include <zlib.h>
 #include <vector>
+#include <zlib.h>
 
 namespace rs {
 

@@ -1,4 +1,5 @@
 #include "import/mesh_builder.h"
+
 #include "math/tolerances.h"
 
 #include <cmath>

@@ -13,7 +13,9 @@ namespace {
 // A vertex by the bits of its position and, in a group with smooth triangles, its normal.
 struct VertexKey {
     uint32_t bits[6] = {};
-    bool operator==(const VertexKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
+    bool operator==(const VertexKey& o) const {
+        return std::memcmp(bits, o.bits, sizeof bits) == 0;
+    }
 };
 
 struct VertexKeyHash {
@@ -36,7 +38,6 @@ constexpr size_t kBytesPerPrimitiveBudget = 48;
 // The bytes the scene file spends on each (schema/scene.fbs; the writer checks them).
 constexpr size_t kSphereBytes = 20, kVec3Bytes = 12, kTriangleBytes = 16, kCellBytes = 8,
                  kRefBytes = 4;
-
 
 } // namespace
 
@@ -103,8 +104,8 @@ octree::Octree buildOctree(const scene::Group& g, const scene::Scene& s) {
     for (const scene::Triangle& t : g.triangles) triangles.push_back(t.v);
     octree::Options options;
     // A script's DEPTH caps the tree; without one the cost estimate chooses the depth.
-    options.maxDepth = s.octreeDepthGiven ? std::min(s.octreeDepth, octree::kMaxScriptDepth)
-                                          : octree::kMaxDepth;
+    options.maxDepth =
+        s.octreeDepthGiven ? std::min(s.octreeDepth, octree::kMaxScriptDepth) : octree::kMaxDepth;
     options.depthChosen = !s.octreeDepthGiven;
     options.minObjects = s.minObjects;
     return octree::build({spheres, g.vertices, triangles}, options);

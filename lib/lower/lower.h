@@ -5,11 +5,11 @@
 // what this returns, so the build can be run, timed and tested without a file.
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include "octree/octree.h"
 #include "scene/model.h"
+
+#include <optional>
+#include <vector>
 
 namespace rs::lower {
 

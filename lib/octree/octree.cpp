@@ -1,4 +1,5 @@
 #include "octree/octree.h"
+
 #include "math/tolerances.h"
 
 #include <algorithm>

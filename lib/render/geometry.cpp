@@ -1,7 +1,7 @@
 #include "render/geometry.h"
-#include "schema/encoding.h"
 
 #include "octree/octree.h"
+#include "schema/encoding.h"
 
 #include <algorithm>
 #include <array>
@@ -246,7 +246,8 @@ inline bool offerTriangle(const GroupQuery& q, uint32_t ref, float t, float b1, 
                           Nearest& best) {
     uint32_t index = ref - q.sphereCount;
     if constexpr (AnyHit) {
-        return best.meets(t, q.opaqueSurface(fb::triangleSurface(q.view.triangles[index].surface_flags())));
+        return best.meets(
+            t, q.opaqueSurface(fb::triangleSurface(q.view.triangles[index].surface_flags())));
     } else {
         if (best.better(t, q.keyBase | ref))
             best.take(t, q.keyBase | ref, {PrimitiveKind::Triangle, q.group, index}, b1, b2);
@@ -604,9 +605,9 @@ bool SceneGeometry::tracePlane(uint32_t i, const RayData& world, float tMin, Nea
 
 template <bool AnyHit>
 bool SceneGeometry::traceGroup(uint32_t g, const Ray& ray, const RayData& world, float tMin,
-                               Nearest& best, PrimitiveId exclude,
-                               std::span<const uint8_t> opaque, TraceCounters& counters,
-                               const ScenePose* pose, const uint32_t* only) const {
+                               Nearest& best, PrimitiveId exclude, std::span<const uint8_t> opaque,
+                               TraceCounters& counters, const ScenePose* pose,
+                               const uint32_t* only) const {
     const GroupView& gv = groups_[g];
     // A moved group is traced in its own time-0 frame: the ray goes there instead, its
     // direction not renormalised, so distances along it stay those of the world ray.
@@ -663,8 +664,8 @@ bool SceneGeometry::trace(const Ray& ray, float tMin, Nearest& best, PrimitiveId
                 return true;
         for (uint32_t k = 0; k < subset->groupCount; ++k) {
             const ShadowSubset::Member& m = subset->groups[k];
-            if (traceGroup<AnyHit>(m.group, ray, world, tMin, best, exclude, opaque, counters,
-                                   pose, m.whole ? nullptr : &m.ref) &&
+            if (traceGroup<AnyHit>(m.group, ray, world, tMin, best, exclude, opaque, counters, pose,
+                                   m.whole ? nullptr : &m.ref) &&
                 AnyHit)
                 return true;
         }
@@ -783,8 +784,8 @@ void SceneGeometry::shadowSubset(const glm::vec3& apex, float slack, const glm::
             glm::dvec3 a(toGlm(gv.vertices[t.v0()])), b(toGlm(gv.vertices[t.v1()])),
                 c(toGlm(gv.vertices[t.v2()]));
             glm::dvec3 centre = (a + b + c) / 3.0;
-            double r = std::max({glm::length(a - centre), glm::length(b - centre),
-                                 glm::length(c - centre)});
+            double r = std::max(
+                {glm::length(a - centre), glm::length(b - centre), glm::length(c - centre)});
             if (keep(centre, r))
                 if (!out.addPrimitive(g, sphereCount + k)) return;
         }

@@ -173,8 +173,7 @@ class SceneGeometry {
     // blocker found, in no particular order, so it is cheaper than intersect().
     Occlusion occluded(const Ray& ray, float tMin, float tMax, PrimitiveId exclude,
                        std::span<const uint8_t> opaque, TraceCounters& counters,
-                       const ScenePose* pose = nullptr,
-                       const ShadowSubset* subset = nullptr) const;
+                       const ScenePose* pose = nullptr, const ShadowSubset* subset = nullptr) const;
 
     // Into `out`, the primitives that a segment from within `slack` of `apex` to a point of the
     // disk of `lightRadius` around `lightCenter`, facing the apex, may meet, besides `exclude`.
@@ -204,9 +203,9 @@ class SceneGeometry {
                     const ScenePose* pose) const;
     // A group: all of it (walking its octree if it has one), or with `only` one reference.
     template <bool AnyHit>
-    bool traceGroup(uint32_t group, const Ray& ray, const RayData& world, float tMin,
-                    Nearest& best, PrimitiveId exclude, std::span<const uint8_t> opaque,
-                    TraceCounters& counters, const ScenePose* pose, const uint32_t* only) const;
+    bool traceGroup(uint32_t group, const Ray& ray, const RayData& world, float tMin, Nearest& best,
+                    PrimitiveId exclude, std::span<const uint8_t> opaque, TraceCounters& counters,
+                    const ScenePose* pose, const uint32_t* only) const;
     // A plane as it stands in `pose`.
     fb::Plane planeAt(uint32_t index, const ScenePose* pose) const;
 

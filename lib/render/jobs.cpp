@@ -154,19 +154,19 @@ void printStats(const RenderStats& s, std::ostream& out) {
     const RayCounts& r = s.rays;
     uint64_t total = r.primary + r.shadow + r.reflected + r.refracted;
     char buf[640];
-    std::snprintf(buf, sizeof buf,
-                  "pixels %llu (%llu supersampled), rays %llu (primary %llu, shadow %llu, reflected "
-                  "%llu, refracted %llu; %llu shadow rays needed no test, %llu were inferred)\ntime "
-                  "%s, %.3g rays/s, "
-                  "%.1f node visits and %.1f primitive tests per ray\n",
-                  (unsigned long long)s.pixels, (unsigned long long)s.supersampled,
-                  (unsigned long long)total, (unsigned long long)r.primary,
-                  (unsigned long long)r.shadow, (unsigned long long)r.reflected,
-                  (unsigned long long)r.refracted, (unsigned long long)r.shadowSkipped,
-                  (unsigned long long)r.shadowInferred,
-                  formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,
-                  total ? double(r.trace.nodeVisits) / total : 0.0,
-                  total ? double(r.trace.primitiveTests) / total : 0.0);
+    std::snprintf(
+        buf, sizeof buf,
+        "pixels %llu (%llu supersampled), rays %llu (primary %llu, shadow %llu, reflected "
+        "%llu, refracted %llu; %llu shadow rays needed no test, %llu were inferred)\ntime "
+        "%s, %.3g rays/s, "
+        "%.1f node visits and %.1f primitive tests per ray\n",
+        (unsigned long long)s.pixels, (unsigned long long)s.supersampled, (unsigned long long)total,
+        (unsigned long long)r.primary, (unsigned long long)r.shadow,
+        (unsigned long long)r.reflected, (unsigned long long)r.refracted,
+        (unsigned long long)r.shadowSkipped, (unsigned long long)r.shadowInferred,
+        formatDuration(s.seconds).c_str(), s.seconds > 0 ? total / s.seconds : 0.0,
+        total ? double(r.trace.nodeVisits) / total : 0.0,
+        total ? double(r.trace.primitiveTests) / total : 0.0);
     out << buf;
 }
 

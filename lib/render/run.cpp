@@ -29,8 +29,8 @@ std::optional<Interval> parseInterval(const std::string& text) {
     size_t colon = text.find(':');
     bool ok = colon == std::string::npos
                   ? number(text, i.from) && number(text, i.to)
-                  : number(text.substr(0, colon), i.from) &&
-                        number(text.substr(colon + 1), i.to) && i.from <= i.to;
+                  : number(text.substr(0, colon), i.from) && number(text.substr(colon + 1), i.to) &&
+                        i.from <= i.to;
     if (!ok) return std::nullopt;
     return i;
 }
@@ -168,8 +168,8 @@ int run(const RunOptions& o, std::ostream& out, std::ostream& err) {
         double shutter = j.time_to() - j.time_from();
         for (long f = frames->first; f <= frames->last; ++f) {
             std::string name = *frameName(o.output, f);
-            if (!renderOne(o, root, *job, name, Interval{double(f), double(f) + shutter}, name,
-                           out, err))
+            if (!renderOne(o, root, *job, name, Interval{double(f), double(f) + shutter}, name, out,
+                           err))
                 return 1;
         }
         return 0;

@@ -1,6 +1,6 @@
 #include "octree/octree.h"
-#include "schema/encoding.h"
 #include "sceneio/geometry_io.h"
+#include "schema/encoding.h"
 
 #include <algorithm>
 #include <cmath>

@@ -27,8 +27,7 @@ flatbuffers::Offset<fb::Group> writeGroup(flatbuffers::FlatBufferBuilder& fbb,
     std::vector<fb::Triangle> triangles;
     triangles.reserve(g.triangles.size());
     for (const scene::Triangle& t : g.triangles)
-        triangles.emplace_back(t.v[0], t.v[1], t.v[2],
-                               fb::triangleFlags(t.surface, t.smooth));
+        triangles.emplace_back(t.v[0], t.v[1], t.v[2], fb::triangleFlags(t.surface, t.smooth));
 
     std::vector<fb::OctreeCell> cells;
     cells.reserve(tree.cells.size());

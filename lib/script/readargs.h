@@ -84,5 +84,4 @@ class Arguments {
 std::variant<Arguments, ArgError> matchTemplate(const Template& tmpl,
                                                 const std::vector<ArgItem>& items, uint32_t end);
 
-
 } // namespace rs

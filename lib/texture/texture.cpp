@@ -4,8 +4,8 @@
 #include "texture/names.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace rs::texture {

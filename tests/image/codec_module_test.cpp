@@ -2,9 +2,9 @@
 // maps OpenImageIO, the first JPEG does (which shows the check can fail), and a module that is
 // missing or broken is an error that says what was looked for, where, and for which format.
 // This binary does not link OpenImageIO; it sees it only through the module.
+#include "ilbm_builder.h"
 #include "image/codec_module.h"
 #include "image/image.h"
-#include "ilbm_builder.h"
 #include "netpbm_oracle.h"
 
 #include <cstdlib>

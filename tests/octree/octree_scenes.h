@@ -29,8 +29,8 @@ inline sceneio::SceneFile compileGroup(const scene::Group& group, uint32_t minOb
     job.right = job.width - 1;
     job.bottom = job.height - 1;
     program.jobs.push_back(job);
-    auto file = sceneio::SceneFile::fromBuffer(sceneio::writeSceneFile(lower::lower(program), "octree_test"),
-                                               "octree_test.rsb");
+    auto file = sceneio::SceneFile::fromBuffer(
+        sceneio::writeSceneFile(lower::lower(program), "octree_test"), "octree_test.rsb");
     if (!file) throw std::runtime_error(file.error().message);
     return std::move(*file);
 }

@@ -75,8 +75,7 @@ TEST(AdaptiveSoftShadow, RsrunsOverrideAndThreadCountsChangeNothing) {
     three.threads = 3;
     Image a = renderWith(adaptiveScript, one).image;
     EXPECT_EQ(a.pixels, renderWith(adaptiveScript, three).image.pixels);
-    EXPECT_EQ(a.pixels,
-              renderWith(penumbraScene("DISTRIB SOFTSHADOW 6"), asAdaptive).image.pixels);
+    EXPECT_EQ(a.pixels, renderWith(penumbraScene("DISTRIB SOFTSHADOW 6"), asAdaptive).image.pixels);
 }
 
 } // namespace
