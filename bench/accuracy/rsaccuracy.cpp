@@ -56,6 +56,7 @@ struct Options {
     bool adaptive = true;     // measure DISTRIB ... ADAPTIVE beside the grid on area-light scenes
     bool quiet = false;
     std::string revision; // the code measured, as the page names it (tools/accuracy: git)
+    double loadAtStart = NAN;
 };
 
 // One render: the two sampling settings, its time and its error against the reference.
@@ -95,6 +96,14 @@ struct SceneResult {
     std::vector<std::string> povApproximations;
     std::optional<ImageDifference> referencesApart; // our reference against POV-Ray's
 };
+
+// The one-minute load average: other processes on the machine slow every render down.
+double loadAverage() {
+    std::ifstream f("/proc/loadavg");
+    double load = NAN;
+    f >> load;
+    return load;
+}
 
 [[noreturn]] void die(const std::string& message) {
     std::cerr << "rsaccuracy: error: " << message << '\n';
@@ -203,18 +212,25 @@ class Runner {
         uint32_t distribMax = r.areaLights ? o_.maxSamples : 1;
         for (uint32_t a = 1; a <= o_.maxSamples; ++a)
             for (uint32_t d = 1; d <= distribMax; ++d) {
-                std::vector<Image> pictures;
-                std::vector<Measurement> m =
-                    timeOurs(scene, a, d, r.adaptive.has_value(), reference, pictures);
-                r.ours.runs.push_back(m[0]);
+                // The grid's render and the adaptive one of the same setting in turn, so that
+                // a change in the machine's load moves both alike.
+                Measurement grid{a, d, INFINITY, {}, 0, NAN};
+                Image gridPicture = renderOurs(scene, grid, false);
+                grid.error = mustCompare(gridPicture, reference);
                 bool last = a == o_.maxSamples && d == distribMax;
-                if (last) writeOrDie(dir + "/best.png", pictures[0]);
+                if (last) writeOrDie(dir + "/best.png", gridPicture);
                 if (r.adaptive) {
-                    m[1].fromGrid = mustCompare(pictures[1], pictures[0]).rmse;
-                    r.adaptive->runs.push_back(m[1]);
-                    if (last) writeOrDie(dir + "/best-adaptive.png", pictures[1]);
+                    Measurement adaptive{a, d, INFINITY, {}, 0, NAN};
+                    Image picture = renderOurs(scene, adaptive, true);
+                    adaptive.error = mustCompare(picture, reference);
+                    adaptive.fromGrid = mustCompare(picture, gridPicture).rmse;
+                    if (last) writeOrDie(dir + "/best-adaptive.png", picture);
+                    r.adaptive->runs.push_back(adaptive);
                 }
-                for (size_t i = 0; i < m.size(); ++i) progress.step();
+                r.ours.runs.push_back(grid);
+                retimeOurs(scene, r, r.ours.runs.size() - 1, true);
+                progress.step();
+                if (r.adaptive) progress.step();
             }
 
         if (o_.povray) measurePov(scene, r, reference, dir, progress);
@@ -224,10 +240,31 @@ class Runner {
     // How many renders measure() does for this scene, for the progress line.
     size_t renders(const Scene& scene) const {
         size_t distrib = hasAreaLights(scene) ? o_.maxSamples : 1;
-        size_t n = 1 + o_.maxSamples * distrib * (adaptiveMeasured(scene) ? 2 : 1);
+        size_t n = 1 + o_.maxSamples * distrib * (adaptiveMeasured(scene) ? 2 : 1) * o_.repeat;
         if (o_.povray)
-            n += 1 + povFirstValues(scene).size() * (hasAreaLights(scene) ? o_.maxSamples : 1);
+            n += 1 + povFirstValues(scene).size() * (hasAreaLights(scene) ? o_.maxSamples : 1) *
+                         o_.repeat;
         return n;
+    }
+
+    // Another round of timing over every setting measure() measured, keeping the fastest. The
+    // rounds go over every scene in turn, so that a stretch of load from other processes falls
+    // on all settings alike instead of on the few timed during it.
+    void retime(const Scene& scene, SceneResult& r, Progress& progress) {
+        for (size_t i = 0; i < r.ours.runs.size(); ++i) {
+            retimeOurs(scene, r, i, false);
+            progress.step();
+            if (r.adaptive) progress.step();
+        }
+        if (!r.pov) return;
+        std::string dir = fs::absolute(o_.out + "/" + scene.name).string();
+        for (Measurement& m : r.pov->runs) {
+            auto [sampling, aa] = povSetting(scene, m.first, m.second);
+            for (uint32_t k = 0, n = runsPerRound(m.seconds); k < n; ++k)
+                m.seconds =
+                    std::min(m.seconds, runPov(scene, dir, "pov", sampling, aa, false).seconds);
+            progress.step();
+        }
     }
 
   private:
@@ -235,33 +272,38 @@ class Runner {
 
     bool adaptiveMeasured(const Scene& s) const { return o_.adaptive && hasAreaLights(s); }
 
-    // One of our settings on the fixed grid and, with `adaptive`, in the adaptive area-light
-    // mode, each timed as often as Options::repeat asks (the fastest run counts), the two
-    // taking turns so that a change in the machine's load moves both alike. Each comes with its
-    // error against the reference; `pictures` receives the renders in the same order.
-    std::vector<Measurement> timeOurs(const Scene& scene, uint32_t antialias, uint32_t softShadow,
-                                      bool adaptive, const Image& reference,
-                                      std::vector<Image>& pictures) {
-        const size_t modes = adaptive ? 2 : 1;
-        std::vector<Measurement> m(modes, {antialias, softShadow, INFINITY, {}, 0, NAN});
-        pictures.assign(modes, {});
-        double spent = 0.0;
-        for (uint32_t k = 0; k < o_.repeat || (spent < kMinTimedSeconds && k < kMaxRepeats); ++k)
-            for (size_t i = 0; i < modes; ++i) {
-                render::RenderOptions o;
-                o.threads = o_.threads;
-                o.antialias = antialias;
-                o.softShadow = softShadow;
-                // Said either way, so that a script's own DISTRIB ... ADAPTIVE does not decide.
-                o.adaptiveSoftShadow = i == 1;
-                render::RenderStats s;
-                pictures[i] = render::renderJob(scene.file.root(), 0, o, &s);
-                m[i].seconds = std::min(m[i].seconds, s.seconds);
-                m[i].shadowRays = s.rays.shadow;
-                if (i == 0) spent += s.seconds;
-            }
-        for (size_t i = 0; i < modes; ++i) m[i].error = mustCompare(pictures[i], reference);
-        return m;
+    // How often a render runs in each round: short ones more, so that their runs over all
+    // rounds add up to kMinTimedSeconds, with at most kMaxRepeats runs in all.
+    uint32_t runsPerRound(double seconds) const {
+        double wanted = std::ceil(kMinTimedSeconds / (o_.repeat * std::max(seconds, 1e-6)));
+        uint32_t most = std::max<uint32_t>(1, kMaxRepeats / o_.repeat);
+        return uint32_t(std::clamp(wanted, 1.0, double(most)));
+    }
+
+    // One render of our setting `m` on the fixed grid or in the adaptive area-light mode; the
+    // fastest time so far and the shadow rays go into `m`.
+    Image renderOurs(const Scene& scene, Measurement& m, bool adaptive) {
+        render::RenderOptions o;
+        o.threads = o_.threads;
+        o.antialias = m.first;
+        o.softShadow = m.second;
+        // Said either way, so that a script's own DISTRIB ... ADAPTIVE does not decide.
+        o.adaptiveSoftShadow = adaptive;
+        render::RenderStats stats;
+        Image picture = render::renderJob(scene.file.root(), 0, o, &stats);
+        m.seconds = std::min(m.seconds, stats.seconds);
+        m.shadowRays = stats.rays.shadow;
+        return picture;
+    }
+
+    // Setting `i` of ours timed again in this round (the first round has rendered it once
+    // already), the grid and the adaptive mode taking turns.
+    void retimeOurs(const Scene& scene, SceneResult& r, size_t i, bool firstRound) {
+        Measurement& grid = r.ours.runs[i];
+        for (uint32_t k = firstRound ? 1 : 0, n = runsPerRound(grid.seconds); k < n; ++k) {
+            renderOurs(scene, grid, false);
+            if (r.adaptive) renderOurs(scene, r.adaptive->runs[i], true);
+        }
     }
 
     void writeOrDie(const std::string& path, const Image& image) {
@@ -292,7 +334,7 @@ class Runner {
 
     PovRun runPov(const Scene& scene, const std::string& dir, const std::string& stem,
                   const PovSampling& sampling, const std::vector<std::string>& antialias,
-                  bool timed) {
+                  bool readPicture) {
         auto pov = povScene(scene.file.root(), 0, sampling);
         if (!pov) die(pov.error().message);
         mustWrite(dir + "/" + stem + ".pov", pov->text);
@@ -311,21 +353,21 @@ class Runner {
                                       "File_Gamma=1.0",
                                       "Display_Gamma=1.0"};
         args.insert(args.end(), antialias.begin(), antialias.end());
-        PovRun best{{}, INFINITY};
-        double spent = 0.0;
-        // A reference runs once; a measured run as often as the renders of ours.
-        for (uint32_t k = 0;
-             k < (timed ? o_.repeat : 1) || (timed && spent < kMinTimedSeconds && k < kMaxRepeats);
-             ++k) {
-            ChildResult c = run(args, dir, dir + "/" + stem + ".log");
-            if (!c.ok) die("povray failed on " + dir + "/" + stem + ".pov (see " + stem + ".log)");
-            double trace = povTime(c.output, "Trace Time");
-            if (std::isnan(trace)) die("no Trace Time in " + dir + "/" + stem + ".log");
-            best.seconds = std::min(best.seconds, trace);
-            spent += trace;
-        }
-        best.picture = mustRead(dir + "/" + stem + ".png");
-        return best;
+        ChildResult c = run(args, dir, dir + "/" + stem + ".log");
+        if (!c.ok) die("povray failed on " + dir + "/" + stem + ".pov (see " + stem + ".log)");
+        PovRun result{{}, povTime(c.output, "Trace Time")};
+        if (std::isnan(result.seconds)) die("no Trace Time in " + dir + "/" + stem + ".log");
+        if (readPicture) result.picture = mustRead(dir + "/" + stem + ".png");
+        return result;
+    }
+
+    // POV-Ray's scene sampling and command-line antialiasing for a measured setting.
+    std::pair<PovSampling, std::vector<std::string>> povSetting(const Scene& scene, uint32_t first,
+                                                                uint32_t area) const {
+        bool blur = dof(scene);
+        std::vector<std::string> aa{"-A"};
+        if (!blur && first > 0) aa = {"+AM2", "+A0.1", "+R" + std::to_string(first)};
+        return {PovSampling{area, true, blur ? first * first : 0}, aa};
     }
 
     void measurePov(const Scene& scene, SceneResult& r, const Image& ourReference,
@@ -345,7 +387,7 @@ class Runner {
         std::vector<std::string> refAa{"+AM1", "+A0.0", "+R" + std::to_string(o_.povReferenceDepth),
                                        "+J1.0"};
         if (blur) refAa = {"-A"};
-        PovRun ref = runPov(scene, dir, "pov-reference", refSampling, refAa, false);
+        PovRun ref = runPov(scene, dir, "pov-reference", refSampling, refAa, true);
         progress.step();
         f.referenceSeconds = ref.seconds;
         f.referenceDescription =
@@ -362,12 +404,13 @@ class Runner {
         uint32_t areaMax = r.areaLights ? o_.maxSamples : 1;
         for (uint32_t first : povFirstValues(scene))
             for (uint32_t area = 1; area <= areaMax; ++area) {
-                PovSampling sampling{area, true, blur ? first * first : 0};
-                std::vector<std::string> aa{"-A"};
-                if (!blur && first > 0) aa = {"+AM2", "+A0.1", "+R" + std::to_string(first)};
+                auto [sampling, aa] = povSetting(scene, first, area);
                 PovRun p = runPov(scene, dir, "pov", sampling, aa, true);
-                f.runs.push_back(
-                    {first, area, p.seconds, mustCompare(p.picture, ref.picture), 0, NAN});
+                Measurement m{first, area, p.seconds, mustCompare(p.picture, ref.picture), 0, NAN};
+                for (uint32_t k = 1, n = runsPerRound(m.seconds); k < n; ++k)
+                    m.seconds =
+                        std::min(m.seconds, runPov(scene, dir, "pov", sampling, aa, false).seconds);
+                f.runs.push_back(m);
                 progress.step();
             }
         r.pov = std::move(f);
@@ -647,7 +690,11 @@ std::string span(double lo, double hi) {
 
 std::string distribRange(const std::vector<uint32_t>& d) {
     if (d.size() == 1) return "DISTRIB " + std::to_string(d[0]);
-    return "DISTRIB " + std::to_string(d.front()) + ".." + std::to_string(d.back());
+    if (d.back() - d.front() + 1 == d.size())
+        return "DISTRIB " + std::to_string(d.front()) + ".." + std::to_string(d.back());
+    std::string s = "DISTRIB";
+    for (size_t i = 0; i < d.size(); ++i) s += (i ? ", " : " ") + std::to_string(d[i]);
+    return s;
 }
 
 // When the adaptive mode pays, in the measured figures: where its pictures are the grid's,
@@ -658,12 +705,18 @@ std::string adaptiveFindings(const SceneResult& r) {
     std::vector<AdaptiveAtDistrib> by = adaptiveByDistrib(r);
     std::string s;
     std::vector<uint32_t> same, cheaper;
+    std::string sameTimes;
     for (const AdaptiveAtDistrib& x : by)
-        if (x.identical()) same.push_back(x.distrib);
+        if (x.identical()) {
+            same.push_back(x.distrib);
+            sameTimes +=
+                (sameTimes.empty() ? "" : ", ") + percent(x.adaptiveSeconds / x.gridSeconds);
+        }
     if (!same.empty())
         s += "At " + distribRange(same) +
-             " the adaptive mode's pictures are the grid's (it traced every cell), so only the "
-             "machine's noise tells their times apart. ";
+             " the adaptive mode's pictures are the grid's (it traced every cell), and its renders "
+             "took " +
+             sameTimes + " of the grid's time. ";
     // The run of DISTRIB at the top where every adaptive render beat the grid's.
     double fastest = INFINITY, slowest = 0, added = -INFINITY, raysLo = INFINITY, raysHi = 0;
     for (auto x = by.rbegin(); x != by.rend() && !x->identical() && x->slowest < 1.0; ++x) {
@@ -756,10 +809,15 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
              "are made with the mode off whatever the script says.\n";
     d += "- The error is the RMSE over all channels on the 0..255 scale against the reference "
          "(`rsrun --compare` prints the same measure); the time is the render alone (no "
-         "start-up, no scene loading), the fastest of at least " +
-         std::to_string(o.repeat) + " runs (short renders run until their runs add up to " +
+         "start-up, no scene loading), the fastest of " +
+         std::to_string(o.repeat) +
+         " rounds over every setting of every scene, so that a stretch of load from other "
+         "processes does not fall on a few settings only (short renders run more often in each "
+         "round, until their runs add up to " +
          g3(kMinTimedSeconds) + " s, at most " + std::to_string(kMaxRepeats) +
-         " times).\n"
+         " times). The machine's load average (one minute) was " + g3(o.loadAtStart) +
+         " at the start and " + g3(loadAverage()) +
+         " at the end.\n"
          "- POV-Ray 3.7 renders the same scene translated by rsaccuracy (geometry, camera, lights "
          "and surface attributes; what the translation leaves out is listed per scene). Its "
          "settings: adaptive antialiasing `+AM2 +A0.1 +R0.." +
@@ -888,6 +946,7 @@ int runAccuracy(int argc, char** argv) {
     }
     fs::create_directories(o.out);
     const double started = now();
+    o.loadAtStart = loadAverage();
 
     std::vector<Scene> scenes;
     for (const std::string& path : o.scenes) scenes.push_back(compile(path));
@@ -896,9 +955,10 @@ int runAccuracy(int argc, char** argv) {
     for (const Scene& s : scenes) total += runner.renders(s);
     Progress progress(total, !o.quiet);
     std::vector<SceneResult> results;
-    for (const Scene& s : scenes) {
-        results.push_back(runner.measure(s, progress));
-        const SceneResult& r = results.back();
+    for (const Scene& s : scenes) results.push_back(runner.measure(s, progress));
+    for (uint32_t round = 1; round < o.repeat; ++round)
+        for (size_t i = 0; i < scenes.size(); ++i) runner.retime(scenes[i], results[i], progress);
+    for (const SceneResult& r : results) {
         const Measurement* best = fastestWithin(r.ours, 1.0);
         std::cout << r.name << ": " << r.ours.runs.size() << " rsrun renders"
                   << (r.adaptive ? ", " + std::to_string(r.adaptive->runs.size()) + " adaptive"
