@@ -37,6 +37,11 @@ if(RS_NATIVE)
 endif()
 if(RS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # With the sanitizers GCC 12 sees an out-of-bounds read in FlatBuffers' inlined vector accessors
+  # that is not there (the vector's data follows its length word); it stays a warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-error=array-bounds)
+  endif()
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
