@@ -31,6 +31,18 @@ bool highContrast(const Image& first, uint32_t x, uint32_t y, const glm::vec3& t
     return false;
 }
 
+// A render this small (primary samples of the box, at most) is done on the calling thread:
+// starting worker threads would cost more than it saves (an 8×8 frame took twice as long).
+constexpr uint64_t kSamplesForThreads = 4096;
+
+int threadsFor(const RenderOptions& options, const fb::Job& job, uint32_t n) {
+    if (options.threads > 0) return static_cast<int>(options.threads);
+    uint64_t samples = uint64_t{job.box_right() - job.box_left() + 1} *
+                       (job.box_bottom() - job.box_top() + 1) * n * n * job.distrib_samples() *
+                       job.distrib_samples();
+    return samples < kSamplesForThreads ? 1 : tbb::task_arena::automatic;
+}
+
 // One render job: its settings worked out once, then the passes (renderJob at the end).
 class JobRender {
   public:
@@ -48,8 +60,7 @@ class JobRender {
           shader_(file, *file.scenes()->Get(job_.scene()), job_, lightSampling(),
                   ShaderOptions{options.shortcuts}),
           top_(job_.box_top()), bottom_(job_.box_bottom()), left_(job_.box_left()),
-          right_(job_.box_right()), arena_(options.threads > 0 ? static_cast<int>(options.threads)
-                                                               : tbb::task_arena::automatic) {
+          right_(job_.box_right()), arena_(threadsFor(options, job_, n_)) {
         // Motion blur (docs/animation.md, "Motion blur"): DISTRIB SAMPLES m gives m² times over
         // the shutter interval, at even steps from FROM to TO, or one random time in each of m²
         // even slots with RANDJIT. Only worth it when something moves.
