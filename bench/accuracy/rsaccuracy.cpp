@@ -16,6 +16,7 @@
 #include "pov_scene.h"
 #include "render/renderer.h"
 #include "sceneio/scene_file.h"
+#include "stability_scene.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -54,6 +55,7 @@ struct Options {
     uint32_t povReferenceBlur = 1024;
     uint32_t povMaxDepth = 4; // +AM2 +R0..4
     bool adaptive = true;     // measure DISTRIB ... ADAPTIVE beside the grid on area-light scenes
+    bool stability = true;    // chart the scene moved away from the origin
     bool quiet = false;
     std::string revision; // the code measured, as the page names it (tools/accuracy: git)
     double loadAtStart = NAN;
@@ -778,8 +780,112 @@ std::string summaryCell(const SceneResult& r, const Family* f, double limit) {
            (m->fromGrid == 0.0 ? " (the grid's picture)" : "") + ": " + g3(m->seconds) + " s |";
 }
 
+// The stability scene (stability_scene.h) at each offset, shrunk or not: PSNR against the scene
+// at the origin, and what float positions alone allow (the origin scene with its positions
+// rounded as at that offset).
+struct StabilityPoint {
+    double offset, scale;
+    double psnr, limit; // 99 for identical pictures; 0 where the scene no longer compiles
+};
+
+std::optional<Image> renderText(const std::string& script, unsigned threads) {
+    SourceManager sources;
+    std::ostringstream messages;
+    DiagnosticEngine diags(&messages);
+    auto program = compileText(sources, "stability.ray", script, diags);
+    if (!program) return std::nullopt;
+    auto file = sceneio::SceneFile::fromBuffer(serialize(*program), "stability.rsb");
+    if (!file) return std::nullopt;
+    render::RenderOptions options;
+    options.threads = threads;
+    return render::renderJob(file->root(), 0, options);
+}
+
+std::vector<StabilityPoint> measureStability(const Options& o) {
+    std::optional<Image> origin = renderText(placedScene(0, 1), o.threads);
+    if (!origin) die("the stability scene does not compile");
+    auto psnr = [&](const std::string& script) {
+        std::optional<Image> image = renderText(script, o.threads);
+        if (!image) return 0.0;
+        return std::min(mustCompare(*image, *origin).psnr, 99.0);
+    };
+    std::vector<StabilityPoint> points;
+    for (double scale : {1.0, 0.01})
+        for (int e = 0; e <= 7; ++e) {
+            double offset = std::pow(10.0, e);
+            points.push_back({offset, scale, psnr(placedScene(offset, scale)),
+                              psnr(placedScene(0, 1, offset, scale))});
+        }
+    return points;
+}
+
+void writeStabilityChart(const std::vector<StabilityPoint>& points, const std::string& dir,
+                         const std::string& pngPath) {
+    std::string data;
+    for (double scale : {1.0, 0.01}) {
+        for (const StabilityPoint& p : points)
+            if (p.scale == scale)
+                data += g3(p.offset) + " " + g3(p.psnr) + " " + g3(p.limit) + "\n";
+        data += "\n\n";
+    }
+    mustWrite(dir + "/stability.dat", data);
+    std::string script =
+        "set terminal pngcairo noenhanced size 1000,520 font 'DejaVu Sans,10'\n"
+        "set output '" +
+        pngPath +
+        "'\nset title 'The stability scene moved by an offset: PSNR against it at the "
+        "origin'\nset logscale x\nset grid\nset key outside right\nset yrange [0:100]\n"
+        "set xlabel 'offset of every position'\nset ylabel 'PSNR (dB, 99 = identical)'\n"
+        "plot '" +
+        dir +
+        "/stability.dat' index 0 using 1:($2>0?$2:1/0) with linespoints lw 2 lc rgb '#7b2cbf' "
+        "title 'rsrun, as it is', '' index 0 using 1:($3>0?$3:1/0) with lines dt 2 lw 2 lc rgb "
+        "'#7b2cbf' title 'float positions allow', '' index 1 using 1:($2>0?$2:1/0) with "
+        "linespoints lw 2 lc rgb '#1d8fd6' title 'rsrun, shrunk x0.01', '' index 1 using "
+        "1:($3>0?$3:1/0) with lines dt 2 lw 2 lc rgb '#1d8fd6' title 'float positions allow, "
+        "shrunk'\n";
+    mustWrite(dir + "/stability.gp", script);
+    ChildResult c = run({"gnuplot", dir + "/stability.gp"}, ".", dir + "/stability.gp.log");
+    if (!c.ok) die("gnuplot failed on " + dir + "/stability.gp:\n" + c.output);
+}
+
+std::string stabilitySection(const std::vector<StabilityPoint>& points,
+                             const std::string& chartDir) {
+    std::string d =
+        "## Stability far from the origin\n\n"
+        "![stability](" +
+        chartDir +
+        "/stability.png)\n\n"
+        "The scene of `bench/accuracy/stability_scene.h` (a mirror sphere, a glass sphere, a "
+        "floor, one shadowing light, 160×120), rendered with every position moved by the same "
+        "offset (and, in the second rows, shrunk by 100 first), against the same scene at the "
+        "origin (PSNR over all channels; 99 dB stands for identical). Beside it, what float "
+        "positions allow at all: the scene at the origin with its positions moved as rounding "
+        "them to float at that offset moves them. No float renderer can do better than that "
+        "line, since the scene file stores float positions; where rsrun's line meets it, float "
+        "precision has ended it (tests/render/stability_test.cpp checks these figures).\n\n"
+        "| offset |";
+    for (const StabilityPoint& p : points)
+        if (p.scale == 1.0) d += " " + g3(p.offset) + " |";
+    d += "\n|---|";
+    for (const StabilityPoint& p : points)
+        if (p.scale == 1.0) d += "---|";
+    for (double scale : {1.0, 0.01})
+        for (bool limit : {false, true}) {
+            d += std::string("\n| ") + (limit ? "float positions allow" : "rsrun") +
+                 (scale == 1.0 ? "" : ", shrunk ×0.01") + " |";
+            for (const StabilityPoint& p : points)
+                if (p.scale == scale) {
+                    double v = limit ? p.limit : p.psnr;
+                    d += " " + (v <= 0.0 ? std::string("no scene") : g3(v) + " dB") + " |";
+                }
+        }
+    return d + "\n";
+}
+
 void writeDoc(const Options& o, const std::vector<SceneResult>& results, const std::string& docPath,
-              const std::string& chartDir, double runSeconds) {
+              const std::string& chartDir, double runSeconds,
+              const std::vector<StabilityPoint>& stability) {
     unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
     char date[32];
     std::time_t t = std::time(nullptr);
@@ -894,6 +1000,7 @@ void writeDoc(const Options& o, const std::vector<SceneResult>& results, const s
             d += "\nPOV-Ray, RMSE / trace time:\n\n" +
                  table(*r.pov, r.depthOfField ? "blur n (n² samples)" : "+R (0 = -A)", "area");
     }
+    if (!stability.empty()) d += "\n" + stabilitySection(stability, chartDir);
     mustWrite(docPath, d);
 }
 
@@ -935,6 +1042,9 @@ int runAccuracy(int argc, char** argv) {
     app.add_option("--adaptive", o.adaptive,
                    "Measure DISTRIB ... ADAPTIVE beside the grid where a scene has area lights "
                    "(1, the default) or not (0)");
+    app.add_option("--stability", o.stability,
+                   "Chart the stability scene moved away from the origin (1, the default) or not "
+                   "(0)");
     app.add_option("--revision", o.revision,
                    "The code measured, as the page names it (tools/accuracy passes the commit)");
     app.add_flag("-q,--quiet", o.quiet, "No progress line");
@@ -981,9 +1091,15 @@ int runAccuracy(int argc, char** argv) {
             r, fs::absolute(o.out + "/" + r.name + "/chart.dat").string(),
             fs::absolute(o.out + "/" + r.name + "/chart.gp").string(),
             fs::absolute(chartDir + "/" + r.name + ".png").string());
+    std::vector<StabilityPoint> stability;
+    if (o.stability) {
+        stability = measureStability(o);
+        writeStabilityChart(stability, fs::absolute(o.out).string(),
+                            fs::absolute(chartDir + "/stability.png").string());
+    }
     std::string doc = o.doc.empty() ? o.out + "/accuracy.md" : o.doc;
     writeDoc(o, results, doc, o.doc.empty() ? fs::absolute(o.out).string() : "accuracy",
-             now() - started);
+             now() - started, stability);
     std::cout << "wrote " << doc << ", " << o.out << "/accuracy.csv and the charts in " << chartDir
               << '\n';
     return 0;

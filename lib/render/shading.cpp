@@ -471,7 +471,7 @@ Color Shader::lightReaching(const Light& light, uint32_t lightIndex, const glm::
         return transmitted(h + offset * faces, toLight, sm.dist, self, lc, counts, path.pose,
                            reach);
     };
-    if (area && ls.adaptive && samples > 4)
+    if (area && ls.adaptive && side > 3) // up to 3×3 the first split traces every cell
         return adaptiveArea(side, aim, shadow, nowhereNear && !(light.falloff > kZero), colour,
                             counts);
     Color sum(0.0f);
